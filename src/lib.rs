@@ -1,0 +1,12 @@
+//! relay_planner: secrecy-energy-efficient planning for a UAV relay.
+//!
+//! Rooms (see `docs/DESIGN.md`): [`model`] is the physics and the independent judge,
+//! [`conic`] a small modelling layer over Clarabel, [`planner`] the paper's Algorithm 1,
+//! [`params`] the ROS 2 parameter files, [`output`] and [`plot`] the CLI's artefacts.
+
+pub mod conic;
+pub mod model;
+pub mod output;
+pub mod params;
+pub mod planner;
+pub mod plot;

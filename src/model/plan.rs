@@ -1,0 +1,36 @@
+//! A plan: trajectory, powers and schedule for every slot.
+//!
+//! Index convention (NOTES 7): the state q[n], v[n] is kept for n = 0..=N, the acceleration
+//! a[n] for n = 0..N-1. Slot n (1..=N) is the interval from (n-1) dt to n dt: the UAV goes
+//! from (q[n-1], v[n-1]) to (q[n], v[n]) under a[n-1], communicates at q[n] (eqs. sr_rate to
+//! re_rate) and spends propulsion power c1 |v[n-1]|^3 + c2 / |v[n-1]| (1 + |a[n-1]|^2 / g^2)
+//! (eq. UAV_propulsion; with v[0] = v[N] the speed terms sum as in the paper).
+
+use nalgebra::Vector2;
+use serde::{Deserialize, Serialize};
+
+/// Trajectory and radio resources for N slots.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Plan {
+    /// q[0..=N], m.
+    pub position_m: Vec<Vector2<f64>>,
+    /// v[0..=N], m/s.
+    pub velocity_mps: Vec<Vector2<f64>>,
+    /// a[0..N], m/s^2; a[n-1] drives slot n.
+    pub acceleration_mps2: Vec<Vector2<f64>>,
+    /// p_s for slots 1..=N (index n-1), W.
+    pub source_power_w: Vec<f64>,
+    /// p_r for slots 1..=N (index n-1), W.
+    pub relay_power_w: Vec<f64>,
+    /// lambda for slots 1..=N (index n-1): share of the slot spent receiving from S.
+    pub receive_fraction: Vec<f64>,
+    /// Secure bits held by the relay before slot 1 (0 for a new mission), bit.
+    pub initial_buffer_bits: f64,
+}
+
+impl Plan {
+    /// Number of slots N.
+    pub fn slots(&self) -> usize {
+        self.receive_fraction.len()
+    }
+}

@@ -1,0 +1,130 @@
+//! Per-run constants shared by the subproblems, and the iterate they improve.
+
+use nalgebra::Vector2;
+
+use super::mission::{Mission, Units};
+use crate::model::{channel, Plan, Scenario};
+
+/// Constants of one planning run.
+#[derive(Debug, Clone)]
+pub struct Context<'a> {
+    pub scenario: &'a Scenario,
+    pub mission: Mission,
+    pub units: Units,
+    /// gamma0 P_s / L^2 (SNR per scaled source power at scaled squared distance 1).
+    pub g_source: f64,
+    /// gamma0 P_r / L^2.
+    pub g_relay: f64,
+    /// h_SE,k / sigma^2 times the source power unit, per eavesdropper.
+    pub h_se: Vec<f64>,
+    /// B dt: bits per (bit/s/Hz) of one slot.
+    pub bits_per_rate: f64,
+    /// Initial relay buffer in rate units (bit/s/Hz slots).
+    pub buffer0: f64,
+}
+
+impl<'a> Context<'a> {
+    pub fn new(scenario: &'a Scenario, mission: Mission) -> Self {
+        let units = Units::for_scenario(scenario);
+        let h_se = (0..scenario.eavesdroppers_xy_m.len())
+            .map(|k| scenario.source_eavesdropper_snr_per_w(k) * units.source_w)
+            .collect();
+        let bits_per_rate = scenario.bandwidth_hz * scenario.slot_s;
+        let buffer0 = mission.initial_buffer_bits / bits_per_rate;
+        Context {
+            g_source: units.source_snr(scenario),
+            g_relay: units.relay_snr(scenario),
+            h_se,
+            bits_per_rate,
+            buffer0,
+            units,
+            mission,
+            scenario,
+        }
+    }
+
+    /// Number of slots N.
+    pub fn n(&self) -> usize {
+        self.mission.slots
+    }
+
+    /// Number of eavesdroppers K.
+    pub fn k(&self) -> usize {
+        self.scenario.eavesdroppers_xy_m.len()
+    }
+
+    /// Scaled squared distance from q to w.
+    pub fn sq(&self, q: &Vector2<f64>, w: &Vector2<f64>) -> f64 {
+        self.units.sq_dist(self.scenario, q, w)
+    }
+
+    /// Per-slot peak of the scaled source power (a large finite cap when unset).
+    pub fn source_cap(&self) -> f64 {
+        (self.scenario.source_power_peak_w() / self.units.source_w).min(self.n() as f64)
+    }
+
+    /// Per-slot peak of the scaled relay power.
+    pub fn relay_cap(&self) -> f64 {
+        (self.scenario.relay_power_peak_w() / self.units.relay_w).min(self.n() as f64)
+    }
+}
+
+/// A trajectory in the plan's index convention (q, v on 0..=N, a on 0..N-1), SI units.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Trajectory {
+    pub q: Vec<Vector2<f64>>,
+    pub v: Vec<Vector2<f64>>,
+    pub a: Vec<Vector2<f64>>,
+}
+
+/// The iterate of Algorithm 1: trajectory, powers (W) and schedule.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Iterate {
+    pub traj: Trajectory,
+    pub ps_w: Vec<f64>,
+    pub pr_w: Vec<f64>,
+    pub lambda: Vec<f64>,
+}
+
+impl Iterate {
+    pub fn to_plan(&self, ctx: &Context) -> Plan {
+        Plan {
+            position_m: self.traj.q.clone(),
+            velocity_mps: self.traj.v.clone(),
+            acceleration_mps2: self.traj.a.clone(),
+            source_power_w: self.ps_w.clone(),
+            relay_power_w: self.pr_w.clone(),
+            receive_fraction: self.lambda.clone(),
+            initial_buffer_bits: ctx.mission.initial_buffer_bits,
+        }
+    }
+}
+
+/// Full-slot rates at the iterate's trajectory for given powers (W), worst eavesdropper.
+#[derive(Debug, Clone)]
+pub struct Links {
+    pub sr: Vec<f64>,
+    pub se: Vec<f64>,
+    pub rd: Vec<f64>,
+    pub re: Vec<f64>,
+}
+
+impl Links {
+    pub fn at(ctx: &Context, q: &[Vector2<f64>], ps_w: &[f64], pr_w: &[f64]) -> Self {
+        let n = ctx.n();
+        let mut l = Links {
+            sr: Vec::with_capacity(n),
+            se: Vec::with_capacity(n),
+            rd: Vec::with_capacity(n),
+            re: Vec::with_capacity(n),
+        };
+        for i in 0..n {
+            let r = channel::link_rates(ctx.scenario, &q[i + 1], ps_w[i], pr_w[i]);
+            l.sr.push(r.sr);
+            l.se.push(r.se);
+            l.rd.push(r.rd);
+            l.re.push(r.re);
+        }
+        l
+    }
+}

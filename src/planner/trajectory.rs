@@ -1,0 +1,143 @@
+//! (P1.3.2): the trajectory for a fixed schedule and powers, one Dinkelbach step of the SCA
+//! surrogate. Every non-convex term is replaced by the paper's bound (eqs. re_lb, v_lb,
+//! rd_lb, sr_lb); the rest is exact in conic form (NOTES.md):
+//! - u >= ||q - w||^2 + H^2 as rotated second-order cones,
+//! - w >= log2(1 + c / u_re) by three exponential cones,
+//! - c1 ||v||^3 by a second-order and a power cone, c2 / tau and ||a||^2 / tau by rotated
+//!   cones.
+
+use super::context::{Context, Iterate, Trajectory};
+use super::kinematics::Kinematics;
+use crate::conic::{Affine, ConicError, Model, Solver};
+
+const LN2: f64 = std::f64::consts::LN_2;
+/// Pressure that keeps slack variables without objective weight bounded and tight.
+const SLACK_PRESSURE: f64 = 1e-7;
+/// Smallest scaled SNR constant in the eavesdropper cone (ln c must be finite).
+const MIN_SNR: f64 = 1e-9;
+
+/// The result of one trajectory step.
+#[derive(Debug, Clone)]
+pub struct TrajectoryStep {
+    pub traj: Trajectory,
+    /// Lower bound s[n] on the UAV -> D rate used by causality, bit/s/Hz, per slot.
+    pub rd_floor: Vec<f64>,
+    /// Surrogate numerator minus mu times denominator at the solution (per-slot averages).
+    pub objective: f64,
+}
+
+/// Solves (P1.3.2) around `cur` with Dinkelbach parameter `mu` (scaled: SEE E0 / B).
+pub fn step(
+    solver: &mut Solver,
+    ctx: &Context,
+    cur: &Iterate,
+    se_rate: &[f64],
+    mu: f64,
+) -> Result<TrajectoryStep, ConicError> {
+    let s = ctx.scenario;
+    let u = ctx.units;
+    let n = ctx.n();
+    let k_eve = ctx.k();
+    let nf = n as f64;
+    let h2 = (s.altitude_m / u.length_m).powi(2);
+    let wd = s.destination_xy_m / u.length_m;
+    let ws = s.source_xy_m / u.length_m;
+    let we: Vec<_> = s.eavesdroppers_xy_m.iter().map(|w| w / u.length_m).collect();
+    let mut m = Model::new();
+    let kin = Kinematics::add(&mut m, ctx);
+    let mut reward = Affine::zero();
+    let mut prev = Affine::constant(ctx.buffer0);
+    let mut s_vars = Vec::with_capacity(n);
+    for i in 0..n {
+        let j = i + 1; // slot n = i + 1 communicates at q[n]
+        let l = cur.lambda[i];
+        let qm = cur.traj.q[j] / u.length_m;
+        let (qx, qy) = (kin.qx[j], kin.qy[j]);
+        let pr = cur.pr_w[i] / u.relay_w;
+        let ps = cur.ps_w[i] / u.source_w;
+        // u_rd >= ||q - w_D||^2 + H^2 (eq. u_rd), u_sr likewise (eq. u_sr).
+        let u_rd = m.var();
+        let u_sr = m.var();
+        for (uv, w) in [(u_rd, wd), (u_sr, ws)] {
+            m.rsoc(
+                (Affine::from(uv) - h2) * 0.5,
+                1.0,
+                vec![Affine::from(qx) - w.x, Affine::from(qy) - w.y],
+            );
+        }
+        // s <= A - B (u_rd - u_m) (eq. rd_lb), s >= 0 (eq. s_0).
+        let c_rd = ctx.g_relay * pr;
+        let um = (qm - wd).norm_squared() + h2;
+        let a_rd = (c_rd / um).ln_1p() / LN2;
+        let b_rd = c_rd / (um * (um + c_rd) * LN2);
+        let sv = m.var();
+        s_vars.push(sv);
+        m.nonneg(sv);
+        m.le(sv, Affine::constant(a_rd + b_rd * um).plus(u_rd, -b_rd));
+        // w >= log2(1 + c / u_re,k) for every k, u_re,k <= phi_re^lb (eqs. u_re, re_lb).
+        let w = m.var();
+        let y1 = m.var();
+        let c_re = (ctx.g_relay * pr).max(MIN_SNR);
+        m.exp_cone(Affine::term(w, -LN2), 1.0, y1);
+        for wk in &we {
+            let u_re = m.var();
+            let (y2, z1, z2) = (m.var(), m.var(), m.var());
+            let d = qm - wk;
+            // phi = ||q_m - w||^2 + H^2 + 2 (q_m - w)'(q - q_m)
+            let phi = Affine::constant(d.norm_squared() + h2 - 2.0 * d.dot(&qm))
+                .plus(qx, 2.0 * d.x)
+                .plus(qy, 2.0 * d.y);
+            m.le(u_re, phi);
+            m.exp_cone(z2, 1.0, y2);
+            m.exp_cone(z1, 1.0, u_re);
+            m.le(Affine::term(y1, 1.0).plus(y2, 1.0), 1.0);
+            m.le(Affine::constant(c_re.ln()).plus(w, -LN2), Affine::sum([(z1, 1.0), (z2, 1.0)]));
+            reward.add_term(u_re, SLACK_PRESSURE);
+        }
+        let _ = k_eve;
+        reward.add_term(sv, (1.0 - l) / nf);
+        reward.add_term(w, -(1.0 - l) / nf - SLACK_PRESSURE);
+        reward.add_term(u_rd, -SLACK_PRESSURE);
+        reward.add_term(u_sr, -SLACK_PRESSURE);
+        // Causality, banded: forwarded (1 - lambda) s <= buffer; received lower bound
+        // lambda (phi_sr^lb - r_se) (eqs. sr_lb, casual_1.3.1).
+        let c_sr = ctx.g_source * ps;
+        let um = (qm - ws).norm_squared() + h2;
+        let a_sr = (c_sr / um).ln_1p() / LN2;
+        let b_sr = c_sr / (um * (um + c_sr) * LN2);
+        let forwarded = Affine::term(sv, 1.0 - l);
+        m.le(forwarded.clone(), prev.clone());
+        let received =
+            Affine::constant(l * (a_sr + b_sr * um - se_rate[i])).plus(u_sr, -l * b_sr);
+        let b = m.var();
+        m.eq(Affine::from(b) - (prev + received - forwarded));
+        prev = b.into();
+    }
+    // Propulsion (eq. UAV_propulsion) over intervals j = 0..N-1 with v[j], a[j].
+    let k1 = s.c1 * u.velocity_mps.powi(3) / u.power_w;
+    let k2 = s.c2 / u.velocity_mps / u.power_w;
+    let k3 = s.c2 * u.accel_mps2.powi(2) / (s.gravity_mps2.powi(2) * u.velocity_mps) / u.power_w;
+    for jv in 0..n {
+        let vm = cur.traj.v[jv] / u.velocity_mps;
+        let (vx, vy) = (kin.vx[jv], kin.vy[jv]);
+        let (r, e, tau, yv, za) = (m.var(), m.var(), m.var(), m.var(), m.var());
+        m.soc(r, vec![vx.into(), vy.into()]);
+        m.pow_cone(e, 1.0, r, 1.0 / 3.0);
+        // tau^2 <= ||v_m||^2 + 2 v_m'(v - v_m) (eqs. tao, v_lb).
+        let phi_v = Affine::constant(-vm.norm_squared()).plus(vx, 2.0 * vm.x).plus(vy, 2.0 * vm.y);
+        m.rsoc(phi_v * 0.5, 1.0, vec![tau.into()]);
+        m.rsoc(tau, Affine::term(yv, 0.5), vec![Affine::constant(1.0)]);
+        m.rsoc(Affine::term(za, 0.5), tau, vec![kin.ax[jv].into(), kin.ay[jv].into()]);
+        reward.add_term(e, -mu * k1 / nf);
+        reward.add_term(yv, -mu * k2 / nf);
+        reward.add_term(za, -mu * k3 / nf);
+        reward.add_term(tau, SLACK_PRESSURE);
+    }
+    m.maximize(reward);
+    let sol = solver.solve(&m)?;
+    Ok(TrajectoryStep {
+        traj: kin.read(&sol, ctx),
+        rd_floor: s_vars.iter().map(|&v| sol.value(v).max(0.0)).collect(),
+        objective: sol.objective,
+    })
+}
