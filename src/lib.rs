@@ -10,3 +10,4 @@ pub mod output;
 pub mod params;
 pub mod planner;
 pub mod plot;
+pub mod cli;

@@ -3,7 +3,7 @@
 
 use super::context::{Context, Iterate, Links};
 use super::repair::{cap_to_floor, repair};
-use super::{power, schedule, trajectory, PlanError};
+use super::{joint, power, schedule, trajectory, PlanError};
 use crate::conic::{Solver, SolverSettings};
 use crate::model::{evaluate, validate::validate_with};
 
@@ -34,16 +34,19 @@ pub struct Solvers {
     pub schedule: Solver,
     pub power: Solver,
     pub trajectory: Solver,
+    pub joint: Solver,
 }
 
 impl Solvers {
     pub fn new() -> Self {
         let lp = SolverSettings::default();
-        let conic = SolverSettings { tol_gap_abs: 1e-9, tol_gap_rel: 1e-9, ..SolverSettings::default() };
+        let tol: f64 = std::env::var("RP_TOL").ok().and_then(|x| x.parse().ok()).unwrap_or(1e-7);
+        let conic = SolverSettings { tol_gap_abs: tol, tol_gap_rel: tol, tol_feas: 1e-8, verbose: std::env::var_os("RP_VERBOSE").is_some(), ..SolverSettings::default() };
         Solvers {
             schedule: Solver::new(lp),
             power: Solver::new(conic.clone()),
-            trajectory: Solver::new(conic),
+            trajectory: Solver::new(conic.clone()),
+            joint: Solver::new(conic),
         }
     }
 }
@@ -73,7 +76,7 @@ fn offered(p: &[f64], budget_w: f64) -> Vec<f64> {
     p.iter().map(|&x| if x > 1e-12 { x } else { typical }).collect()
 }
 
-fn se_rates(ctx: &Context, ps_w: &[f64]) -> Vec<f64> {
+pub(super) fn se_rates(ctx: &Context, ps_w: &[f64]) -> Vec<f64> {
     ps_w.iter()
         .map(|&p| {
             (0..ctx.k())
@@ -105,17 +108,9 @@ fn schedule_and_power(
         cand.lambda = schedule::round(&relaxed, s.subslots);
     }
     if blocks.power {
-        let n = ctx.n();
-        let mut inp = power::PowerInput {
-            lambda: &cand.lambda,
-            h_sr: (0..n).map(|i| ctx.g_source / ctx.sq(&cur.traj.q[i + 1], &s.source_xy_m)).collect(),
-            h_rd: (0..n).map(|i| ctx.g_relay / ctx.sq(&cur.traj.q[i + 1], &s.destination_xy_m)).collect(),
-            h_re: (0..n)
-                .map(|i| s.eavesdroppers_xy_m.iter().map(|e| ctx.g_relay / ctx.sq(&cur.traj.q[i + 1], e)).collect())
-                .collect(),
-            ps: cur.ps_w.iter().map(|p| p / u.source_w).collect(),
-            pr: cur.pr_w.iter().map(|p| p / u.relay_w).collect(),
-        };
+        let lambda = cand.lambda.clone();
+        let mut inp = power::PowerInput::at(ctx, cur);
+        inp.lambda = &lambda;
         let mut last = f64::NEG_INFINITY;
         for _ in 0..POWER_STEPS {
             let (ps, pr, obj) = power::step(&mut sol.power, ctx, &inp)
@@ -148,14 +143,17 @@ pub fn run(ctx: &Context, start: Iterate, blocks: Blocks) -> Result<RunResult, P
         iterations += 1;
         let before = see;
         // Steps 3-4: scheduling and power.
-        if blocks.schedule || blocks.power {
-            let cand = schedule_and_power(ctx, &mut sol, &cur, blocks)?;
+        let t0 = std::time::Instant::now();
+        let mode = std::env::var("RP_MODE").unwrap_or_else(|_| "both".into());
+        let blocks_sp = if mode == "joint" && blocks.trajectory { Blocks { power: false, ..blocks } } else { blocks };
+        if blocks_sp.schedule || blocks_sp.power {
+            let cand = schedule_and_power(ctx, &mut sol, &cur, blocks_sp)?;
             match score(ctx, &cand) {
                 Some(v) if v > see => {
                     cur = cand;
                     see = v;
                 }
-                _ if blocks.schedule && blocks.power => {
+                _ if blocks_sp.schedule && blocks_sp.power => {
                     // The new schedule did not pay: improve the powers for the old one.
                     let only_power = Blocks { schedule: false, ..blocks };
                     let cand = schedule_and_power(ctx, &mut sol, &cur, only_power)?;
@@ -169,8 +167,9 @@ pub fn run(ctx: &Context, start: Iterate, blocks: Blocks) -> Result<RunResult, P
                 _ => {}
             }
         }
+        let t1 = std::time::Instant::now();
         // Step 5: trajectory, one Dinkelbach step at mu = current SEE.
-        if blocks.trajectory && see.is_finite() {
+        if blocks.trajectory && see.is_finite() && mode != "joint" && mode != "jp" {
             let mu = see * ctx.units.power_w / s.bandwidth_hz;
             let se = se_rates(ctx, &cur.ps_w);
             match trajectory::step(&mut sol.trajectory, ctx, &cur, &se, mu) {
@@ -196,6 +195,25 @@ pub fn run(ctx: &Context, start: Iterate, blocks: Blocks) -> Result<RunResult, P
                 Err(e) => return Err(PlanError::Solver { step: "trajectory (P1.3.2)", source: e }),
             }
         }
+        if blocks.trajectory && see.is_finite() && mode != "paper" {
+            let mu = see * ctx.units.power_w / s.bandwidth_hz;
+            if let Ok(step) = joint::step(&mut sol.joint, ctx, &cur, mu) {
+                let mut capped = Iterate { traj: step.traj.clone(), ps_w: step.ps_w.clone(), pr_w: step.pr_w.clone(), lambda: cur.lambda.clone() };
+                cap_to_floor(ctx, &mut capped, &step.rd_floor);
+                repair(ctx, &mut capped);
+                let mut kept = Iterate { traj: step.traj, ps_w: step.ps_w, pr_w: step.pr_w, lambda: cur.lambda.clone() };
+                repair(ctx, &mut kept);
+                for cand in [capped, kept] {
+                    if let Some(v) = score(ctx, &cand) {
+                        if v > see {
+                            cur = cand;
+                            see = v;
+                        }
+                    }
+                }
+            }
+        }
+        if std::env::var_os("RP_DEBUG").is_some() { eprintln!("it {iterations} sp {:.3}s traj {:.3}s see {:.2}", (t1-t0).as_secs_f64(), t1.elapsed().as_secs_f64(), see/1e3); }
         history.push(see);
         let gain = (see - before) / before.abs().max(1e-300);
         if before.is_finite() && gain < s.tolerance {

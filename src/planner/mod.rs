@@ -11,6 +11,7 @@
 //! The planner is pure and deterministic: no clock, no I/O, one thread.
 
 mod algorithm;
+pub mod bench;
 mod context;
 mod initial;
 mod kinematics;
@@ -19,6 +20,7 @@ mod power;
 mod repair;
 mod schedule;
 mod trajectory;
+mod joint;
 
 use std::fmt;
 use std::str::FromStr;

@@ -19,6 +19,26 @@ pub struct PowerInput<'a> {
     pub pr: Vec<f64>,
 }
 
+impl<'a> PowerInput<'a> {
+    /// Gains at the iterate's trajectory, linearised at its powers.
+    pub fn at(ctx: &Context, it: &'a super::context::Iterate) -> Self {
+        let s = ctx.scenario;
+        let u = ctx.units;
+        let n = ctx.n();
+        let q = &it.traj.q;
+        PowerInput {
+            lambda: &it.lambda,
+            h_sr: (0..n).map(|i| ctx.g_source / ctx.sq(&q[i + 1], &s.source_xy_m)).collect(),
+            h_rd: (0..n).map(|i| ctx.g_relay / ctx.sq(&q[i + 1], &s.destination_xy_m)).collect(),
+            h_re: (0..n)
+                .map(|i| s.eavesdroppers_xy_m.iter().map(|e| ctx.g_relay / ctx.sq(&q[i + 1], e)).collect())
+                .collect(),
+            ps: it.ps_w.iter().map(|p| p / u.source_w).collect(),
+            pr: it.pr_w.iter().map(|p| p / u.relay_w).collect(),
+        }
+    }
+}
+
 const LN2: f64 = std::f64::consts::LN_2;
 
 /// One SCA step of (P1.2.2); returns the new scaled (ps, pr) and the surrogate objective.

@@ -113,7 +113,30 @@ pub fn step(
         m.eq(Affine::from(b) - (prev + received - forwarded));
         prev = b.into();
     }
-    // Propulsion (eq. UAV_propulsion) over intervals j = 0..N-1 with v[j], a[j].
+    add_propulsion(&mut m, ctx, &kin, cur, mu, &mut reward);
+    m.maximize(reward);
+    let sol = solver.solve(&m)?;
+    Ok(TrajectoryStep {
+        traj: kin.read(&sol, ctx),
+        rd_floor: s_vars.iter().map(|&v| sol.value(v).max(0.0)).collect(),
+        objective: sol.objective,
+    })
+}
+
+/// Adds the propulsion denominator of (P1.3.2) times `-mu` to `reward`: intervals j = 0..N-1
+/// with v[j], a[j] (eq. UAV_propulsion), with tau <= ||v|| through eq. v_lb.
+pub(super) fn add_propulsion(
+    m: &mut Model,
+    ctx: &Context,
+    kin: &Kinematics,
+    cur: &Iterate,
+    mu: f64,
+    reward: &mut Affine,
+) {
+    let s = ctx.scenario;
+    let u = ctx.units;
+    let n = ctx.n();
+    let nf = n as f64;
     let k1 = s.c1 * u.velocity_mps.powi(3) / u.power_w;
     let k2 = s.c2 / u.velocity_mps / u.power_w;
     let k3 = s.c2 * u.accel_mps2.powi(2) / (s.gravity_mps2.powi(2) * u.velocity_mps) / u.power_w;
@@ -133,11 +156,4 @@ pub fn step(
         reward.add_term(za, -mu * k3 / nf);
         reward.add_term(tau, SLACK_PRESSURE);
     }
-    m.maximize(reward);
-    let sol = solver.solve(&m)?;
-    Ok(TrajectoryStep {
-        traj: kin.read(&sol, ctx),
-        rd_floor: s_vars.iter().map(|&v| sol.value(v).max(0.0)).collect(),
-        objective: sol.objective,
-    })
 }

@@ -1,0 +1,389 @@
+//! Subcommands of the `relay_planner` binary.
+
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use clap::{Args, Parser, Subcommand};
+use indicatif::{ProgressBar, ProgressStyle};
+use serde::Serialize;
+use thiserror::Error;
+
+use crate::model::{validate::validate, Scenario};
+use crate::output::{human_summary, plan_report, write_outputs, OutputError};
+use crate::params::{load_scenario, set_parameter, to_yaml, ParamValue, ParamsError};
+use crate::planner::{plan, Design, PlanError, PlanOutcome};
+use crate::plot::{power_sweep_svg, SweepRow};
+
+/// The paper's Table (NOTES.md): T, proposed, DCF/wo, SF/w in kbit/J.
+pub const PAPER_TABLE: [(f64, f64, f64, f64); 8] = [
+    (100.0, 12.27, 5.52, 3.87),
+    (150.0, 12.79, 8.07, 2.60),
+    (200.0, 12.21, 7.96, 1.95),
+    (250.0, 12.02, 7.17, 1.56),
+    (300.0, 11.08, 6.31, 1.30),
+    (350.0, 10.52, 5.51, 1.12),
+    (400.0, 11.34, 4.82, 0.96),
+    (450.0, 10.89, 4.32, 0.87),
+];
+
+#[derive(Debug, Parser)]
+#[command(name = "relay_planner", version, about = "Secrecy-energy-efficient UAV relay planning (Xiao et al., Algorithm 1)")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Plan one mission and print its summary (or JSON).
+    Plan(PlanArgs),
+    /// Reproduce the paper's table: SEE of the three designs for several horizons.
+    Table(TableArgs),
+    /// SEE versus the source power budget (the paper's Fig. 4).
+    SweepPower(SweepArgs),
+    /// Median wall times of cold plans and of the three subproblem solves (release build).
+    Bench(BenchArgs),
+    /// Print the effective parameters as a ROS 2 parameter file.
+    Params(ScenarioArgs),
+}
+
+#[derive(Debug, Args, Clone)]
+struct ScenarioArgs {
+    /// ROS 2 parameter file (`relay_planner:` or `/**:` then `ros__parameters:`); default:
+    /// the paper's scenario (config/paper.yaml).
+    #[arg(long, value_name = "FILE")]
+    params: Option<PathBuf>,
+    /// Override horizon_s, s.
+    #[arg(long, value_name = "T")]
+    horizon_s: Option<f64>,
+}
+
+#[derive(Debug, Args)]
+struct PlanArgs {
+    #[command(flatten)]
+    scenario: ScenarioArgs,
+    /// Design: proposed (Algorithm 1), dcf (double circle fixed), sf (straight flight).
+    #[arg(long, default_value = "proposed")]
+    design: Design,
+    /// Also write plan.json, plan.csv, trajectory.svg and causality.svg into DIR.
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+    /// Print one JSON object on stdout instead of the summary.
+    #[arg(long)]
+    json: bool,
+}
+
+#[derive(Debug, Args)]
+struct TableArgs {
+    /// ROS 2 parameter file for everything but the horizon.
+    #[arg(long, value_name = "FILE")]
+    params: Option<PathBuf>,
+    /// Horizons, s, comma separated.
+    #[arg(long, value_delimiter = ',', default_value = "100,150,200,250,300,350,400,450")]
+    horizons: Vec<f64>,
+    /// Print `{"rows": [...]}` on stdout.
+    #[arg(long)]
+    json: bool,
+}
+
+#[derive(Debug, Args)]
+struct SweepArgs {
+    #[command(flatten)]
+    scenario: ScenarioArgs,
+    /// Source average power budgets, dBm, comma separated.
+    #[arg(long, value_delimiter = ',', default_value = "0,5,10,15,20,25,30")]
+    powers_dbm: Vec<f64>,
+    /// Write power_sweep.svg and power_sweep.json into DIR.
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+    /// Print the rows as JSON.
+    #[arg(long)]
+    json: bool,
+}
+
+#[derive(Debug, Args)]
+struct BenchArgs {
+    /// Repetitions per figure (the median is reported).
+    #[arg(long, default_value_t = 3)]
+    repeats: usize,
+    /// Horizons for the cold-plan figures, s.
+    #[arg(long, value_delimiter = ',', default_value = "100,300,450")]
+    horizons: Vec<f64>,
+}
+
+/// Errors of the command line.
+#[derive(Debug, Error)]
+pub enum CliError {
+    #[error(transparent)]
+    Params(#[from] ParamsError),
+    #[error("planning {design} for T = {horizon_s} s: {source}")]
+    Plan {
+        design: Design,
+        horizon_s: f64,
+        #[source]
+        source: PlanError,
+    },
+    #[error(transparent)]
+    Output(#[from] OutputError),
+    #[error("{path}: {source}")]
+    Io {
+        path: PathBuf,
+        #[source]
+        source: std::io::Error,
+    },
+    #[error("{0}")]
+    Other(String),
+}
+
+/// Runs the command line; errors are printed with their causes.
+pub fn main() -> std::process::ExitCode {
+    let cli = Cli::parse();
+    match run(cli) {
+        Ok(()) => std::process::ExitCode::SUCCESS,
+        Err(e) => {
+            let mut msg = format!("error: {e}");
+            let mut src = std::error::Error::source(&e);
+            while let Some(s) = src {
+                msg.push_str(&format!("\n  caused by: {s}"));
+                src = s.source();
+            }
+            eprintln!("{msg}");
+            std::process::ExitCode::FAILURE
+        }
+    }
+}
+
+fn run(cli: Cli) -> Result<(), CliError> {
+    match cli.command {
+        Command::Plan(a) => cmd_plan(a),
+        Command::Table(a) => cmd_table(a),
+        Command::SweepPower(a) => cmd_sweep(a),
+        Command::Bench(a) => cmd_bench(a),
+        Command::Params(a) => {
+            print!("{}", to_yaml(&scenario(&a)?, crate::params::NODE_NAME));
+            Ok(())
+        }
+    }
+}
+
+fn scenario(a: &ScenarioArgs) -> Result<Scenario, CliError> {
+    let mut s = match &a.params {
+        Some(p) => load_scenario(p)?,
+        None => Scenario::paper(),
+    };
+    if let Some(t) = a.horizon_s {
+        set_parameter(&mut s, "horizon_s", &ParamValue::Double(t))?;
+    }
+    Ok(s)
+}
+
+fn with_horizon(base: &Scenario, t: f64) -> Result<Scenario, CliError> {
+    let mut s = base.clone();
+    set_parameter(&mut s, "horizon_s", &ParamValue::Double(t))?;
+    Ok(s)
+}
+
+/// Plans and times one design.
+fn timed_plan(s: &Scenario, design: Design) -> Result<(PlanOutcome, f64), CliError> {
+    let t0 = Instant::now();
+    let out = plan(s, design).map_err(|source| CliError::Plan { design, horizon_s: s.horizon_s, source })?;
+    Ok((out, t0.elapsed().as_secs_f64()))
+}
+
+fn cmd_plan(a: PlanArgs) -> Result<(), CliError> {
+    let s = scenario(&a.scenario)?;
+    let (out, secs) = timed_plan(&s, a.design)?;
+    let violations: Vec<String> = validate(&s, &out.plan).iter().map(|v| v.to_string()).collect();
+    let report = plan_report(a.design.name(), &s, &out.plan, &out.evaluation, out.iterations, secs, &violations);
+    if let Some(dir) = &a.out {
+        write_outputs(dir, &report, &s, &out.plan, &out.evaluation)?;
+    }
+    if a.json {
+        println!("{}", serde_json::to_string(&report).map_err(|e| CliError::Other(e.to_string()))?);
+    } else {
+        print!("{}", human_summary(&report));
+        println!("start:       {}", out.start);
+        if let Some(dir) = &a.out {
+            println!("wrote:       {}/{{plan.json,plan.csv,trajectory.svg,causality.svg}}", dir.display());
+        }
+    }
+    Ok(())
+}
+
+#[derive(Debug, Serialize)]
+struct TableRow {
+    horizon_s: f64,
+    proposed_kbits_per_joule: f64,
+    dcf_kbits_per_joule: f64,
+    sf_kbits_per_joule: f64,
+    proposed_solve_time_s: f64,
+    proposed_iterations: u32,
+    paper_proposed_kbits_per_joule: Option<f64>,
+    paper_dcf_kbits_per_joule: Option<f64>,
+    paper_sf_kbits_per_joule: Option<f64>,
+}
+
+fn progress(len: u64) -> ProgressBar {
+    let bar = ProgressBar::new(len);
+    if let Ok(style) = ProgressStyle::with_template("{bar:30} {pos}/{len} {msg} [{elapsed_precise}]") {
+        bar.set_style(style);
+    }
+    bar
+}
+
+fn cmd_table(a: TableArgs) -> Result<(), CliError> {
+    let base = scenario(&ScenarioArgs { params: a.params.clone(), horizon_s: None })?;
+    let bar = progress((a.horizons.len() * 3) as u64);
+    let mut rows = Vec::new();
+    for &t in &a.horizons {
+        let s = with_horizon(&base, t)?;
+        let mut see = [0.0; 3];
+        let mut prop_time = 0.0;
+        let mut prop_iters = 0;
+        for (k, design) in [Design::Proposed, Design::Dcf, Design::Sf].into_iter().enumerate() {
+            bar.set_message(format!("T = {t} s, {design}"));
+            let (out, secs) = timed_plan(&s, design)?;
+            see[k] = out.evaluation.see_bits_per_joule / 1e3;
+            if design == Design::Proposed {
+                prop_time = secs;
+                prop_iters = out.iterations;
+            }
+            bar.inc(1);
+        }
+        let paper = PAPER_TABLE.iter().find(|r| (r.0 - t).abs() < 1e-9);
+        rows.push(TableRow {
+            horizon_s: t,
+            proposed_kbits_per_joule: see[0],
+            dcf_kbits_per_joule: see[1],
+            sf_kbits_per_joule: see[2],
+            proposed_solve_time_s: prop_time,
+            proposed_iterations: prop_iters,
+            paper_proposed_kbits_per_joule: paper.map(|r| r.1),
+            paper_dcf_kbits_per_joule: paper.map(|r| r.2),
+            paper_sf_kbits_per_joule: paper.map(|r| r.3),
+        });
+    }
+    bar.finish_and_clear();
+    if a.json {
+        let v = serde_json::json!({ "rows": rows });
+        println!("{v}");
+    } else {
+        println!("SEE, kbit/J (ours | paper)");
+        println!("{:>6} {:>17} {:>15} {:>15} {:>8} {:>6}", "T (s)", "proposed", "DCF/wo", "SF/w", "time(s)", "iters");
+        let p = |x: Option<f64>| x.map_or("-".to_string(), |v| format!("{v:.2}"));
+        for r in &rows {
+            println!(
+                "{:>6} {:>8.2} | {:>6} {:>6.2} | {:>6} {:>6.2} | {:>6} {:>8.2} {:>6}",
+                r.horizon_s,
+                r.proposed_kbits_per_joule,
+                p(r.paper_proposed_kbits_per_joule),
+                r.dcf_kbits_per_joule,
+                p(r.paper_dcf_kbits_per_joule),
+                r.sf_kbits_per_joule,
+                p(r.paper_sf_kbits_per_joule),
+                r.proposed_solve_time_s,
+                r.proposed_iterations
+            );
+        }
+    }
+    Ok(())
+}
+
+fn cmd_sweep(a: SweepArgs) -> Result<(), CliError> {
+    let base = scenario(&a.scenario)?;
+    let bar = progress((a.powers_dbm.len() * 3) as u64);
+    let mut rows = Vec::new();
+    for &p in &a.powers_dbm {
+        let mut s = base.clone();
+        set_parameter(&mut s, "source_power_avg_dbm", &ParamValue::Double(p))?;
+        let mut series = Vec::new();
+        for (design, label) in [(Design::Proposed, "proposed"), (Design::Dcf, "DCF/wo"), (Design::Sf, "SF/w")] {
+            bar.set_message(format!("P_s = {p} dBm, {design}"));
+            let (out, _) = timed_plan(&s, design)?;
+            series.push((label.to_string(), out.evaluation.see_bits_per_joule / 1e3));
+            bar.inc(1);
+        }
+        rows.push(SweepRow { source_power_avg_dbm: p, series });
+    }
+    bar.finish_and_clear();
+    if a.json {
+        println!("{}", serde_json::to_string(&rows).map_err(|e| CliError::Other(e.to_string()))?);
+    } else {
+        println!("SEE (kbit/J) vs source power budget, T = {} s", base.horizon_s);
+        println!("{:>10} {:>10} {:>10} {:>10}", "P_s (dBm)", "proposed", "DCF/wo", "SF/w");
+        for r in &rows {
+            let v: Vec<String> = r.series.iter().map(|(_, x)| format!("{x:>10.3}")).collect();
+            println!("{:>10} {}", r.source_power_avg_dbm, v.join(" "));
+        }
+    }
+    if let Some(dir) = &a.out {
+        let title = format!("SEE versus source power budget, T = {} s", base.horizon_s);
+        let svg = power_sweep_svg(&rows, &title).map_err(|e| CliError::Other(e.to_string()))?;
+        write_file(&dir.join("power_sweep.svg"), svg.as_bytes())?;
+        let json = serde_json::to_vec_pretty(&rows).map_err(|e| CliError::Other(e.to_string()))?;
+        write_file(&dir.join("power_sweep.json"), &json)?;
+    }
+    Ok(())
+}
+
+fn write_file(path: &Path, data: &[u8]) -> Result<(), CliError> {
+    let io = |source| CliError::Io { path: path.to_path_buf(), source };
+    if let Some(dir) = path.parent() {
+        std::fs::create_dir_all(dir).map_err(io)?;
+    }
+    let tmp = path.with_extension("tmp");
+    std::fs::write(&tmp, data).map_err(io)?;
+    std::fs::rename(&tmp, path).map_err(io)
+}
+
+fn median(mut xs: Vec<f64>) -> f64 {
+    xs.sort_by(f64::total_cmp);
+    xs.get(xs.len() / 2).copied().unwrap_or(f64::NAN)
+}
+
+fn cmd_bench(a: BenchArgs) -> Result<(), CliError> {
+    if cfg!(debug_assertions) {
+        eprintln!("warning: debug build; run `cargo run --release -- bench` for meaningful figures");
+    }
+    let repeats = a.repeats.max(1);
+    println!("cold plans (proposed design, converged to tolerance), median of {repeats}:");
+    println!("{:>6} {:>6} {:>10} {:>8} {:>14} {:>12}", "T (s)", "N", "time (s)", "iters", "s/iteration", "SEE kbit/J");
+    for &t in &a.horizons {
+        let s = with_horizon(&Scenario::paper(), t)?;
+        let mut times = Vec::new();
+        let mut last = None;
+        for _ in 0..repeats {
+            let (out, secs) = timed_plan(&s, Design::Proposed)?;
+            times.push(secs);
+            last = Some(out);
+        }
+        let Some(out) = last else { continue };
+        let med = median(times);
+        println!(
+            "{:>6} {:>6} {:>10.3} {:>8} {:>14.4} {:>12.3}",
+            t,
+            s.slots(),
+            med,
+            out.iterations,
+            med / out.iterations.max(1) as f64,
+            out.evaluation.see_bits_per_joule / 1e3
+        );
+    }
+    println!("\nsubproblem solves at the initial point (double circle), median of {repeats}:");
+    println!("{:>6} {:>6} {:>14} {:>14} {:>16} {:>12}", "T (s)", "N", "schedule (s)", "power (s)", "trajectory (s)", "joint (s)");
+    for t in [100.0, 200.0, 300.0, 450.0] {
+        let s = with_horizon(&Scenario::paper(), t)?;
+        let mut rows: Vec<[f64; 4]> = Vec::new();
+        for _ in 0..repeats {
+            let r = crate::planner::bench::subproblem_times(&s).map_err(|source| CliError::Plan {
+                design: Design::Proposed,
+                horizon_s: t,
+                source,
+            })?;
+            rows.push(r);
+        }
+        let col = |k: usize| median(rows.iter().map(|r| r[k]).collect());
+        println!("{:>6} {:>6} {:>14.4} {:>14.4} {:>16.4} {:>12.4}", t, s.slots(), col(0), col(1), col(2), col(3));
+    }
+    Ok(())
+}

@@ -1,0 +1,153 @@
+//! A joint power-and-trajectory step: the larger safe step that speeds Algorithm 1 up.
+//!
+//! (P1.2.2) and (P1.3.2) each hold the other block fixed, and alternating between them
+//! crawls where powers and path are coupled. Here both move in one conic solve, using the
+//! concave minorant, exact in the power and tight at the current point,
+//!   log2(1 + c p / u) >= log2(u + c p) - log2(u_m) - (u - u_m) / (u_m ln 2),
+//! (first-order bound on -log2 u), and for the eavesdropper the convex majorant
+//!   log2(1 + c p / u) <= log2(u_m + c p_m) + ((u - u_m) + c (p - p_m)) / ((u_m + c p_m) ln 2)
+//!                       - log2 u,
+//! with u_re <= phi_re^lb (eq. re_lb) and the propulsion terms as in (P1.3.2). One Dinkelbach
+//! step at mu = current SEE: any solution with a nonnegative objective has SEE >= mu.
+
+use super::context::{Context, Iterate, Trajectory};
+use super::kinematics::Kinematics;
+use super::trajectory::add_propulsion;
+use crate::conic::{Affine, ConicError, Model, Solver};
+
+const LN2: f64 = std::f64::consts::LN_2;
+const SLACK_PRESSURE: f64 = 1e-7;
+/// A bound that never binds, for constraints switched off by the schedule (same pattern).
+const LOOSE: f64 = 1e3;
+
+/// Trajectory and scaled powers from one joint step.
+#[derive(Debug, Clone)]
+pub struct JointStep {
+    pub traj: Trajectory,
+    pub ps_w: Vec<f64>,
+    pub pr_w: Vec<f64>,
+    pub rd_floor: Vec<f64>,
+}
+
+pub fn step(solver: &mut Solver, ctx: &Context, cur: &Iterate, mu: f64) -> Result<JointStep, ConicError> {
+    let s = ctx.scenario;
+    let u = ctx.units;
+    let n = ctx.n();
+    let nf = n as f64;
+    let h2 = (s.altitude_m / u.length_m).powi(2);
+    let wd = s.destination_xy_m / u.length_m;
+    let ws = s.source_xy_m / u.length_m;
+    let we: Vec<_> = s.eavesdroppers_xy_m.iter().map(|w| w / u.length_m).collect();
+    let (cap_s, cap_r) = (ctx.source_cap(), ctx.relay_cap());
+    let mut m = Model::new();
+    let kin = Kinematics::add(&mut m, ctx);
+    let ps = m.vars(n);
+    let pr = m.vars(n);
+    let mut reward = Affine::zero();
+    let mut prev = Affine::constant(ctx.buffer0);
+    let mut sum_s = Affine::zero();
+    let mut sum_r = Affine::zero();
+    let mut s_vars = Vec::with_capacity(n);
+    for i in 0..n {
+        let j = i + 1;
+        let l = cur.lambda[i];
+        let qm = cur.traj.q[j] / u.length_m;
+        let (qx, qy) = (kin.qx[j], kin.qy[j]);
+        let (psm, prm) = (cur.ps_w[i] / u.source_w, cur.pr_w[i] / u.relay_w);
+        let fwd = l < 1.0;
+        let rcv = l > 0.0;
+        m.nonneg(ps[i]);
+        m.le(ps[i], if rcv { cap_s } else { 0.0 });
+        m.nonneg(pr[i]);
+        m.le(pr[i], if fwd { cap_r } else { 0.0 });
+        sum_s.add_term(ps[i], 1.0);
+        sum_r.add_term(pr[i], 1.0);
+        let u_rd = m.var();
+        let u_sr = m.var();
+        for (uv, w) in [(u_rd, wd), (u_sr, ws)] {
+            m.rsoc(
+                (Affine::from(uv) - h2) * 0.5,
+                1.0,
+                vec![Affine::from(qx) - w.x, Affine::from(qy) - w.y],
+            );
+        }
+        // UAV -> D: s <= log2(u + c p) - log2(u_m) - (u - u_m) / (u_m ln 2).
+        let um = (qm - wd).norm_squared() + h2;
+        let t_rd = m.var();
+        m.le_ln(t_rd * LN2, Affine::term(u_rd, 1.0).plus(pr[i], ctx.g_relay));
+        let sv = m.var();
+        s_vars.push(sv);
+        m.nonneg(sv);
+        m.le(sv, if fwd { LOOSE } else { 0.0 });
+        let off = if fwd { 0.0 } else { LOOSE };
+        m.le(
+            sv,
+            Affine::term(t_rd, 1.0).plus(u_rd, -1.0 / (um * LN2)).plus_const(-um.log2() + 1.0 / LN2 + off),
+        );
+        // UAV -> E_k: w >= tangent of log2(u + c p) at (u_m, p_m) - log2 u_re,k.
+        let w = m.var();
+        for wk in &we {
+            let d = qm - wk;
+            let um = d.norm_squared() + h2;
+            let u_re = m.var();
+            let phi = Affine::constant(d.norm_squared() + h2 - 2.0 * d.dot(&qm))
+                .plus(qx, 2.0 * d.x)
+                .plus(qy, 2.0 * d.y);
+            m.le(u_re, phi);
+            let nlog = m.var(); // >= -log2 u_re
+            m.exp_cone(Affine::term(nlog, -LN2), 1.0, u_re);
+            let base = um + ctx.g_relay * prm;
+            let g = 1.0 / (base * LN2);
+            let tangent = Affine::constant(base.log2() - g * (um + ctx.g_relay * prm))
+                .plus(u_re, g)
+                .plus(pr[i], g * ctx.g_relay)
+                .plus(nlog, 1.0);
+            m.ge(w, tangent);
+            reward.add_term(u_re, SLACK_PRESSURE);
+        }
+        reward.add_term(sv, (1.0 - l) / nf);
+        reward.add_term(w, -(1.0 - l) / nf - SLACK_PRESSURE);
+        reward.add_term(u_rd, -SLACK_PRESSURE);
+        reward.add_term(u_sr, -SLACK_PRESSURE);
+        // S -> UAV, received secure bits: lower bound as for UAV -> D, minus the tangent of
+        // the (concave) S -> E rate at p_m (eq. se_ub), worst eavesdropper.
+        let um = (qm - ws).norm_squared() + h2;
+        let t_sr = m.var();
+        m.le_ln(t_sr * LN2, Affine::term(u_sr, 1.0).plus(ps[i], ctx.g_source));
+        let e_se = m.var();
+        for k in 0..ctx.k() {
+            let h = ctx.h_se[k];
+            let c0 = (h * psm).ln_1p() / LN2;
+            let g = h / ((1.0 + h * psm) * LN2);
+            m.ge(e_se, Affine::constant(c0 - g * psm).plus(ps[i], g));
+        }
+        reward.add_term(e_se, -SLACK_PRESSURE);
+        // Received bits are clipped at zero where lambda = 0 so the pattern stays.
+        let recv_off = if rcv { 0.0 } else { LOOSE };
+        let r = m.var();
+        m.le(
+            r,
+            Affine::term(t_sr, 1.0)
+                .plus(u_sr, -1.0 / (um * LN2))
+                .plus(e_se, -1.0)
+                .plus_const(-um.log2() + 1.0 / LN2 + recv_off),
+        );
+        m.le(r, if rcv { LOOSE } else { 0.0 });
+        let forwarded = Affine::term(sv, 1.0 - l);
+        m.le(forwarded.clone(), prev.clone());
+        let b = m.var();
+        m.eq(Affine::from(b) - (prev + Affine::term(r, l) - forwarded));
+        prev = b.into();
+    }
+    m.le(sum_s, nf);
+    m.le(sum_r, nf);
+    add_propulsion(&mut m, ctx, &kin, cur, mu, &mut reward);
+    m.maximize(reward);
+    let sol = solver.solve(&m)?;
+    Ok(JointStep {
+        traj: kin.read(&sol, ctx),
+        ps_w: ps.iter().map(|&v| sol.value(v).clamp(0.0, cap_s) * u.source_w).collect(),
+        pr_w: pr.iter().map(|&v| sol.value(v).clamp(0.0, cap_r) * u.relay_w).collect(),
+        rd_floor: s_vars.iter().map(|&v| sol.value(v).max(0.0)).collect(),
+    })
+}
