@@ -39,4 +39,5 @@
     tolerance: 1.0e-5                     # stop when the relative SEE gain falls below epsilon
     max_iterations: 200                   # integer >= 1: outer-iteration cap
     subslots: 100                         # integer >= 1: sub-slots per slot (eta) for rounding the schedule
-    multi_start: true                     # try several initial trajectories (1 and 2 laps per circle, straight), keep the best
+    multi_start: false                    # try several initial trajectories (1 and 2 laps per circle, straight), keep the best
+    joint_step: true                      # after (P1.1) and (P1.2.2), one joint power+trajectory SCA step instead of (P1.3.2) alone

@@ -351,6 +351,11 @@ pub const PARAMETERS: &[ParamInfo] = &[
         "",
         "try several initial trajectories and keep the best",
     ),
+    info(
+        "joint_step",
+        "",
+        "after (P1.1) and (P1.2.2), one joint power-trajectory SCA step instead of (P1.3.2)",
+    ),
 ];
 
 fn xy(p: &Vector2<f64>) -> ParamValue {
@@ -397,6 +402,7 @@ pub fn get_parameter(s: &Scenario, name: &str) -> Option<ParamValue> {
         "source_power_peak_dbm" => peak(s.source_power_peak_dbm),
         "relay_power_peak_dbm" => peak(s.relay_power_peak_dbm),
         "multi_start" => Bool(s.multi_start),
+        "joint_step" => Bool(s.joint_step),
         _ => return None,
     })
 }
@@ -533,6 +539,7 @@ fn assign(s: &mut Scenario, name: &str, v: &ParamValue) -> Result<(), ParamsErro
         "source_power_peak_dbm" => s.source_power_peak_dbm = to_peak(name, v)?,
         "relay_power_peak_dbm" => s.relay_power_peak_dbm = to_peak(name, v)?,
         "multi_start" => s.multi_start = to_bool(name, v)?,
+        "joint_step" => s.joint_step = to_bool(name, v)?,
         // Every ROS 2 node has it; the planner has no clock, so only the type is checked.
         USE_SIM_TIME => {
             to_bool(name, v)?;

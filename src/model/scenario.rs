@@ -66,6 +66,9 @@ pub struct Scenario {
     pub relay_power_peak_dbm: Option<f64>,
     /// Try several initial trajectories (1 and 2 laps per circle, straight) and keep the best.
     pub multi_start: bool,
+    /// After (P1.1) and (P1.2.2), move powers and trajectory together in one SCA step
+    /// instead of the paper's (P1.3.2) alone (same optimum, far fewer iterations).
+    pub joint_step: bool,
 }
 
 /// dBm to W.
@@ -107,7 +110,8 @@ impl Scenario {
             subslots: 100,
             source_power_peak_dbm: None,
             relay_power_peak_dbm: None,
-            multi_start: true,
+            multi_start: false,
+            joint_step: true,
         }
     }
 

@@ -8,7 +8,7 @@ use crate::conic::{Solver, SolverSettings};
 use crate::model::{evaluate, validate::validate_with};
 
 /// Power SCA steps per outer iteration (the tail of plain Algorithm 1 is power-bound).
-const POWER_STEPS: usize = 4;
+const POWER_STEPS: usize = 2;
 
 /// What to optimise.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -40,8 +40,8 @@ pub struct Solvers {
 impl Solvers {
     pub fn new() -> Self {
         let lp = SolverSettings::default();
-        let tol: f64 = std::env::var("RP_TOL").ok().and_then(|x| x.parse().ok()).unwrap_or(1e-7);
-        let conic = SolverSettings { tol_gap_abs: tol, tol_gap_rel: tol, tol_feas: 1e-8, verbose: std::env::var_os("RP_VERBOSE").is_some(), ..SolverSettings::default() };
+        // Each step is judged by the model afterwards, so moderate accuracy suffices.
+        let conic = SolverSettings { tol_gap_abs: 1e-7, tol_gap_rel: 1e-7, tol_feas: 1e-8, ..SolverSettings::default() };
         Solvers {
             schedule: Solver::new(lp),
             power: Solver::new(conic.clone()),
@@ -129,6 +129,30 @@ fn schedule_and_power(
     Ok(cand)
 }
 
+/// Replaces `cur` by the best candidate whose validated SEE beats `see`.
+fn accept_best(ctx: &Context, cur: &mut Iterate, see: &mut f64, candidates: Vec<Iterate>) {
+    for cand in candidates {
+        if let Some(v) = score(ctx, &cand) {
+            if v > *see {
+                *cur = cand;
+                *see = v;
+            }
+        }
+    }
+}
+
+/// The two ways to attach a new trajectory's powers, both repaired: relay powers lowered so
+/// the true UAV -> D rate equals the rate the step reserved (causality-safe by construction),
+/// and the step's powers kept where causality allows (NOTES, pitfalls).
+fn reattach(ctx: &Context, moved: Iterate, rd_floor: &[f64]) -> Vec<Iterate> {
+    let mut capped = moved.clone();
+    cap_to_floor(ctx, &mut capped, rd_floor);
+    repair(ctx, &mut capped);
+    let mut kept = moved;
+    repair(ctx, &mut kept);
+    vec![capped, kept]
+}
+
 /// Runs Algorithm 1 (or the blocks asked for) from `start` until the relative SEE gain of an
 /// outer iteration is below `tolerance` or `max_iterations` is reached.
 pub fn run(ctx: &Context, start: Iterate, blocks: Blocks) -> Result<RunResult, PlanError> {
@@ -142,78 +166,35 @@ pub fn run(ctx: &Context, start: Iterate, blocks: Blocks) -> Result<RunResult, P
     while iterations < s.max_iterations {
         iterations += 1;
         let before = see;
-        // Steps 3-4: scheduling and power.
-        let t0 = std::time::Instant::now();
-        let mode = std::env::var("RP_MODE").unwrap_or_else(|_| "both".into());
-        let blocks_sp = if mode == "joint" && blocks.trajectory { Blocks { power: false, ..blocks } } else { blocks };
-        if blocks_sp.schedule || blocks_sp.power {
-            let cand = schedule_and_power(ctx, &mut sol, &cur, blocks_sp)?;
-            match score(ctx, &cand) {
-                Some(v) if v > see => {
-                    cur = cand;
-                    see = v;
-                }
-                _ if blocks_sp.schedule && blocks_sp.power => {
-                    // The new schedule did not pay: improve the powers for the old one.
-                    let only_power = Blocks { schedule: false, ..blocks };
-                    let cand = schedule_and_power(ctx, &mut sol, &cur, only_power)?;
-                    if let Some(v) = score(ctx, &cand) {
-                        if v > see {
-                            cur = cand;
-                            see = v;
-                        }
-                    }
-                }
-                _ => {}
+        // Steps 3-4: scheduling (P1.1) and power (P1.2.2).
+        if blocks.schedule || blocks.power {
+            let cand = schedule_and_power(ctx, &mut sol, &cur, blocks)?;
+            let improved = score(ctx, &cand).is_some_and(|v| v > see);
+            accept_best(ctx, &mut cur, &mut see, vec![cand]);
+            if !improved && blocks.schedule && blocks.power {
+                // The new schedule did not pay: improve the powers for the old one.
+                let only_power = Blocks { schedule: false, ..blocks };
+                let cand = schedule_and_power(ctx, &mut sol, &cur, only_power)?;
+                accept_best(ctx, &mut cur, &mut see, vec![cand]);
             }
         }
-        let t1 = std::time::Instant::now();
-        // Step 5: trajectory, one Dinkelbach step at mu = current SEE.
-        if blocks.trajectory && see.is_finite() && mode != "joint" && mode != "jp" {
+        // Step 5: one Dinkelbach step at mu = current SEE, of (P1.3.2) or of the joint
+        // power-trajectory problem that replaces it. A failed solve keeps the iterate.
+        if blocks.trajectory && see.is_finite() {
             let mu = see * ctx.units.power_w / s.bandwidth_hz;
-            let se = se_rates(ctx, &cur.ps_w);
-            match trajectory::step(&mut sol.trajectory, ctx, &cur, &se, mu) {
-                Ok(step) => {
-                    let mut capped = Iterate { traj: step.traj.clone(), ..cur.clone() };
-                    cap_to_floor(ctx, &mut capped, &step.rd_floor);
-                    repair(ctx, &mut capped);
-                    let mut kept = Iterate { traj: step.traj, ..cur.clone() };
-                    repair(ctx, &mut kept);
-                    for cand in [capped, kept] {
-                        if let Some(v) = score(ctx, &cand) {
-                            if v > see {
-                                cur = cand;
-                                see = v;
-                            }
-                        }
-                    }
+            if s.joint_step {
+                if let Ok(step) = joint::step(&mut sol.joint, ctx, &cur, mu) {
+                    let moved = Iterate { traj: step.traj, ps_w: step.ps_w, pr_w: step.pr_w, lambda: cur.lambda.clone() };
+                    accept_best(ctx, &mut cur, &mut see, reattach(ctx, moved, &step.rd_floor));
                 }
-                // A failed trajectory solve keeps the current iterate (the others still run).
-                Err(e) if iterations > 1 => {
-                    let _ = e;
-                }
-                Err(e) => return Err(PlanError::Solver { step: "trajectory (P1.3.2)", source: e }),
-            }
-        }
-        if blocks.trajectory && see.is_finite() && mode != "paper" {
-            let mu = see * ctx.units.power_w / s.bandwidth_hz;
-            if let Ok(step) = joint::step(&mut sol.joint, ctx, &cur, mu) {
-                let mut capped = Iterate { traj: step.traj.clone(), ps_w: step.ps_w.clone(), pr_w: step.pr_w.clone(), lambda: cur.lambda.clone() };
-                cap_to_floor(ctx, &mut capped, &step.rd_floor);
-                repair(ctx, &mut capped);
-                let mut kept = Iterate { traj: step.traj, ps_w: step.ps_w, pr_w: step.pr_w, lambda: cur.lambda.clone() };
-                repair(ctx, &mut kept);
-                for cand in [capped, kept] {
-                    if let Some(v) = score(ctx, &cand) {
-                        if v > see {
-                            cur = cand;
-                            see = v;
-                        }
-                    }
+            } else {
+                let se = se_rates(ctx, &cur.ps_w);
+                if let Ok(step) = trajectory::step(&mut sol.trajectory, ctx, &cur, &se, mu) {
+                    let moved = Iterate { traj: step.traj, ..cur.clone() };
+                    accept_best(ctx, &mut cur, &mut see, reattach(ctx, moved, &step.rd_floor));
                 }
             }
         }
-        if std::env::var_os("RP_DEBUG").is_some() { eprintln!("it {iterations} sp {:.3}s traj {:.3}s see {:.2}", (t1-t0).as_secs_f64(), t1.elapsed().as_secs_f64(), see/1e3); }
         history.push(see);
         let gain = (see - before) / before.abs().max(1e-300);
         if before.is_finite() && gain < s.tolerance {

@@ -22,8 +22,6 @@ pub struct TrajectoryStep {
     pub traj: Trajectory,
     /// Lower bound s[n] on the UAV -> D rate used by causality, bit/s/Hz, per slot.
     pub rd_floor: Vec<f64>,
-    /// Surrogate numerator minus mu times denominator at the solution (per-slot averages).
-    pub objective: f64,
 }
 
 /// Solves (P1.3.2) around `cur` with Dinkelbach parameter `mu` (scaled: SEE E0 / B).
@@ -119,7 +117,6 @@ pub fn step(
     Ok(TrajectoryStep {
         traj: kin.read(&sol, ctx),
         rd_floor: s_vars.iter().map(|&v| sol.value(v).max(0.0)).collect(),
-        objective: sol.objective,
     })
 }
 
