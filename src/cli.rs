@@ -27,7 +27,11 @@ pub const PAPER_TABLE: [(f64, f64, f64, f64); 8] = [
 ];
 
 #[derive(Debug, Parser)]
-#[command(name = "relay_planner", version, about = "Secrecy-energy-efficient UAV relay planning (Xiao et al., Algorithm 1)")]
+#[command(
+    name = "relay_planner",
+    version,
+    about = "Secrecy-energy-efficient UAV relay planning (Xiao et al., Algorithm 1)"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -79,7 +83,11 @@ struct TableArgs {
     #[arg(long, value_name = "FILE")]
     params: Option<PathBuf>,
     /// Horizons, s, comma separated.
-    #[arg(long, value_delimiter = ',', default_value = "100,150,200,250,300,350,400,450")]
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "100,150,200,250,300,350,400,450"
+    )]
     horizons: Vec<f64>,
     /// Print `{"rows": [...]}` on stdout.
     #[arg(long)]
@@ -186,25 +194,46 @@ fn with_horizon(base: &Scenario, t: f64) -> Result<Scenario, CliError> {
 /// Plans and times one design.
 fn timed_plan(s: &Scenario, design: Design) -> Result<(PlanOutcome, f64), CliError> {
     let t0 = Instant::now();
-    let out = plan(s, design).map_err(|source| CliError::Plan { design, horizon_s: s.horizon_s, source })?;
+    let out = plan(s, design).map_err(|source| CliError::Plan {
+        design,
+        horizon_s: s.horizon_s,
+        source,
+    })?;
     Ok((out, t0.elapsed().as_secs_f64()))
 }
 
 fn cmd_plan(a: PlanArgs) -> Result<(), CliError> {
     let s = scenario(&a.scenario)?;
     let (out, secs) = timed_plan(&s, a.design)?;
-    let violations: Vec<String> = validate(&s, &out.plan).iter().map(|v| v.to_string()).collect();
-    let report = plan_report(a.design.name(), &s, &out.plan, &out.evaluation, out.iterations, secs, &violations);
+    let violations: Vec<String> = validate(&s, &out.plan)
+        .iter()
+        .map(|v| v.to_string())
+        .collect();
+    let report = plan_report(
+        a.design.name(),
+        &s,
+        &out.plan,
+        &out.evaluation,
+        out.iterations,
+        secs,
+        &violations,
+    );
     if let Some(dir) = &a.out {
         write_outputs(dir, &report, &s, &out.plan, &out.evaluation)?;
     }
     if a.json {
-        println!("{}", serde_json::to_string(&report).map_err(|e| CliError::Other(e.to_string()))?);
+        println!(
+            "{}",
+            serde_json::to_string(&report).map_err(|e| CliError::Other(e.to_string()))?
+        );
     } else {
         print!("{}", human_summary(&report));
         println!("start:       {}", out.start);
         if let Some(dir) = &a.out {
-            println!("wrote:       {}/{{plan.json,plan.csv,trajectory.svg,causality.svg}}", dir.display());
+            println!(
+                "wrote:       {}/{{plan.json,plan.csv,trajectory.svg,causality.svg}}",
+                dir.display()
+            );
         }
     }
     Ok(())
@@ -225,14 +254,19 @@ struct TableRow {
 
 fn progress(len: u64) -> ProgressBar {
     let bar = ProgressBar::new(len);
-    if let Ok(style) = ProgressStyle::with_template("{bar:30} {pos}/{len} {msg} [{elapsed_precise}]") {
+    if let Ok(style) =
+        ProgressStyle::with_template("{bar:30} {pos}/{len} {msg} [{elapsed_precise}]")
+    {
         bar.set_style(style);
     }
     bar
 }
 
 fn cmd_table(a: TableArgs) -> Result<(), CliError> {
-    let base = scenario(&ScenarioArgs { params: a.params.clone(), horizon_s: None })?;
+    let base = scenario(&ScenarioArgs {
+        params: a.params.clone(),
+        horizon_s: None,
+    })?;
     let bar = progress((a.horizons.len() * 3) as u64);
     let mut rows = Vec::new();
     for &t in &a.horizons {
@@ -240,7 +274,10 @@ fn cmd_table(a: TableArgs) -> Result<(), CliError> {
         let mut see = [0.0; 3];
         let mut prop_time = 0.0;
         let mut prop_iters = 0;
-        for (k, design) in [Design::Proposed, Design::Dcf, Design::Sf].into_iter().enumerate() {
+        for (k, design) in [Design::Proposed, Design::Dcf, Design::Sf]
+            .into_iter()
+            .enumerate()
+        {
             bar.set_message(format!("T = {t} s, {design}"));
             let (out, secs) = timed_plan(&s, design)?;
             see[k] = out.evaluation.see_bits_per_joule / 1e3;
@@ -269,7 +306,10 @@ fn cmd_table(a: TableArgs) -> Result<(), CliError> {
         println!("{v}");
     } else {
         println!("SEE, kbit/J (ours | paper)");
-        println!("{:>6} {:>17} {:>15} {:>15} {:>8} {:>6}", "T (s)", "proposed", "DCF/wo", "SF/w", "time(s)", "iters");
+        println!(
+            "{:>6} {:>17} {:>15} {:>15} {:>8} {:>6}",
+            "T (s)", "proposed", "DCF/wo", "SF/w", "time(s)", "iters"
+        );
         let p = |x: Option<f64>| x.map_or("-".to_string(), |v| format!("{v:.2}"));
         for r in &rows {
             println!(
@@ -297,20 +337,36 @@ fn cmd_sweep(a: SweepArgs) -> Result<(), CliError> {
         let mut s = base.clone();
         set_parameter(&mut s, "source_power_avg_dbm", &ParamValue::Double(p))?;
         let mut series = Vec::new();
-        for (design, label) in [(Design::Proposed, "proposed"), (Design::Dcf, "DCF/wo"), (Design::Sf, "SF/w")] {
+        for (design, label) in [
+            (Design::Proposed, "proposed"),
+            (Design::Dcf, "DCF/wo"),
+            (Design::Sf, "SF/w"),
+        ] {
             bar.set_message(format!("P_s = {p} dBm, {design}"));
             let (out, _) = timed_plan(&s, design)?;
             series.push((label.to_string(), out.evaluation.see_bits_per_joule / 1e3));
             bar.inc(1);
         }
-        rows.push(SweepRow { source_power_avg_dbm: p, series });
+        rows.push(SweepRow {
+            source_power_avg_dbm: p,
+            series,
+        });
     }
     bar.finish_and_clear();
     if a.json {
-        println!("{}", serde_json::to_string(&rows).map_err(|e| CliError::Other(e.to_string()))?);
+        println!(
+            "{}",
+            serde_json::to_string(&rows).map_err(|e| CliError::Other(e.to_string()))?
+        );
     } else {
-        println!("SEE (kbit/J) vs source power budget, T = {} s", base.horizon_s);
-        println!("{:>10} {:>10} {:>10} {:>10}", "P_s (dBm)", "proposed", "DCF/wo", "SF/w");
+        println!(
+            "SEE (kbit/J) vs source power budget, T = {} s",
+            base.horizon_s
+        );
+        println!(
+            "{:>10} {:>10} {:>10} {:>10}",
+            "P_s (dBm)", "proposed", "DCF/wo", "SF/w"
+        );
         for r in &rows {
             let v: Vec<String> = r.series.iter().map(|(_, x)| format!("{x:>10.3}")).collect();
             println!("{:>10} {}", r.source_power_avg_dbm, v.join(" "));
@@ -327,7 +383,10 @@ fn cmd_sweep(a: SweepArgs) -> Result<(), CliError> {
 }
 
 fn write_file(path: &Path, data: &[u8]) -> Result<(), CliError> {
-    let io = |source| CliError::Io { path: path.to_path_buf(), source };
+    let io = |source| CliError::Io {
+        path: path.to_path_buf(),
+        source,
+    };
     if let Some(dir) = path.parent() {
         std::fs::create_dir_all(dir).map_err(io)?;
     }
@@ -343,11 +402,16 @@ fn median(mut xs: Vec<f64>) -> f64 {
 
 fn cmd_bench(a: BenchArgs) -> Result<(), CliError> {
     if cfg!(debug_assertions) {
-        eprintln!("warning: debug build; run `cargo run --release -- bench` for meaningful figures");
+        eprintln!(
+            "warning: debug build; run `cargo run --release -- bench` for meaningful figures"
+        );
     }
     let repeats = a.repeats.max(1);
     println!("cold plans (proposed design, converged to tolerance), median of {repeats}:");
-    println!("{:>6} {:>6} {:>10} {:>8} {:>14} {:>12}", "T (s)", "N", "time (s)", "iters", "s/iteration", "SEE kbit/J");
+    println!(
+        "{:>6} {:>6} {:>10} {:>8} {:>14} {:>12}",
+        "T (s)", "N", "time (s)", "iters", "s/iteration", "SEE kbit/J"
+    );
     for &t in &a.horizons {
         let s = with_horizon(&Scenario::paper(), t)?;
         let mut times = Vec::new();
@@ -370,20 +434,32 @@ fn cmd_bench(a: BenchArgs) -> Result<(), CliError> {
         );
     }
     println!("\nsubproblem solves at the initial point (double circle), median of {repeats}:");
-    println!("{:>6} {:>6} {:>14} {:>14} {:>16} {:>12}", "T (s)", "N", "schedule (s)", "power (s)", "trajectory (s)", "joint (s)");
+    println!(
+        "{:>6} {:>6} {:>14} {:>14} {:>16} {:>12}",
+        "T (s)", "N", "schedule (s)", "power (s)", "trajectory (s)", "joint (s)"
+    );
     for t in [100.0, 200.0, 300.0, 450.0] {
         let s = with_horizon(&Scenario::paper(), t)?;
         let mut rows: Vec<[f64; 4]> = Vec::new();
         for _ in 0..repeats {
-            let r = crate::planner::bench::subproblem_times(&s).map_err(|source| CliError::Plan {
-                design: Design::Proposed,
-                horizon_s: t,
-                source,
-            })?;
+            let r =
+                crate::planner::bench::subproblem_times(&s).map_err(|source| CliError::Plan {
+                    design: Design::Proposed,
+                    horizon_s: t,
+                    source,
+                })?;
             rows.push(r);
         }
         let col = |k: usize| median(rows.iter().map(|r| r[k]).collect());
-        println!("{:>6} {:>6} {:>14.4} {:>14.4} {:>16.4} {:>12.4}", t, s.slots(), col(0), col(1), col(2), col(3));
+        println!(
+            "{:>6} {:>6} {:>14.4} {:>14.4} {:>16.4} {:>12.4}",
+            t,
+            s.slots(),
+            col(0),
+            col(1),
+            col(2),
+            col(3)
+        );
     }
     Ok(())
 }

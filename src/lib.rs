@@ -4,10 +4,10 @@
 //! [`conic`] a small modelling layer over Clarabel, [`planner`] the paper's Algorithm 1,
 //! [`params`] the ROS 2 parameter files, [`output`] and [`plot`] the CLI's artefacts.
 
+pub mod cli;
 pub mod conic;
 pub mod model;
 pub mod output;
 pub mod params;
 pub mod planner;
 pub mod plot;
-pub mod cli;

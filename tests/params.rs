@@ -126,6 +126,10 @@ fn parameter_kinds() {
     );
     assert_eq!(
         get_parameter(&s, "multi_start"),
+        Some(ParamValue::Bool(false))
+    );
+    assert_eq!(
+        get_parameter(&s, "joint_step"),
         Some(ParamValue::Bool(true))
     );
     // No cap is +inf.

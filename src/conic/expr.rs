@@ -30,17 +30,26 @@ impl Affine {
 
     /// A constant.
     pub fn constant(c: f64) -> Self {
-        Affine { terms: Vec::new(), constant: c }
+        Affine {
+            terms: Vec::new(),
+            constant: c,
+        }
     }
 
     /// `coef * var`.
     pub fn term(var: Var, coef: f64) -> Self {
-        Affine { terms: vec![(var.0, coef)], constant: 0.0 }
+        Affine {
+            terms: vec![(var.0, coef)],
+            constant: 0.0,
+        }
     }
 
     /// `sum coef_i * var_i`.
     pub fn sum<'a>(terms: impl IntoIterator<Item = (Var, f64)>) -> Self {
-        Affine { terms: terms.into_iter().map(|(v, c)| (v.0, c)).collect(), constant: 0.0 }
+        Affine {
+            terms: terms.into_iter().map(|(v, c)| (v.0, c)).collect(),
+            constant: 0.0,
+        }
     }
 
     /// Adds `coef * var` in place (builder style).

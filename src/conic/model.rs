@@ -108,7 +108,10 @@ impl Model {
     /// `||(sqrt(2) z, x - y)|| <= x + y` (Clarabel has no rotated cone type, NOTES.md).
     pub fn rsoc(&mut self, x: impl Into<Affine>, y: impl Into<Affine>, z: Vec<Affine>) {
         let (x, y) = (x.into(), y.into());
-        let mut rest: Vec<Affine> = z.into_iter().map(|e| e * std::f64::consts::SQRT_2).collect();
+        let mut rest: Vec<Affine> = z
+            .into_iter()
+            .map(|e| e * std::f64::consts::SQRT_2)
+            .collect();
         rest.push(x.clone() - y.clone());
         self.soc(x + y, rest);
     }

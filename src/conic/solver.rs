@@ -3,9 +3,7 @@
 use std::fmt;
 
 use clarabel::algebra::CscMatrix;
-use clarabel::solver::{
-    DefaultSettings, DefaultSolver, IPSolver, SolverStatus, SupportedConeT,
-};
+use clarabel::solver::{DefaultSettings, DefaultSolver, IPSolver, SolverStatus, SupportedConeT};
 use thiserror::Error;
 
 use super::model::{ConeKind, Model};
@@ -219,7 +217,17 @@ fn assemble(model: &Model) -> Assembled {
     for (col, coef) in model.cost.compacted() {
         q[col] += coef;
     }
-    Assembled { m, n, colptr, rowval, nzval, b, q, q_const: model.cost.constant, cones }
+    Assembled {
+        m,
+        n,
+        colptr,
+        rowval,
+        nzval,
+        b,
+        q,
+        q_const: model.cost.constant,
+        cones,
+    }
 }
 
 impl Assembled {
@@ -232,7 +240,13 @@ impl Assembled {
     }
 
     fn a_matrix(&self) -> CscMatrix<f64> {
-        CscMatrix::new(self.m, self.n, self.colptr.clone(), self.rowval.clone(), self.nzval.clone())
+        CscMatrix::new(
+            self.m,
+            self.n,
+            self.colptr.clone(),
+            self.rowval.clone(),
+            self.nzval.clone(),
+        )
     }
 }
 
@@ -256,7 +270,10 @@ impl fmt::Debug for Solver {
 impl Solver {
     /// A solver with the given settings and nothing resident.
     pub fn new(settings: SolverSettings) -> Self {
-        Solver { settings, resident: None }
+        Solver {
+            settings,
+            resident: None,
+        }
     }
 
     /// The settings in force.
@@ -318,7 +335,10 @@ impl Solver {
             other => return Err(ConicError::Failed(format!("{other:?}"))),
         };
         if sol.x.iter().any(|v| !v.is_finite()) {
-            return Err(ConicError::Failed(format!("{:?} with a non-finite point", sol.status)));
+            return Err(ConicError::Failed(format!(
+                "{:?} with a non-finite point",
+                sol.status
+            )));
         }
         let min_obj = data.q.iter().zip(&sol.x).map(|(q, x)| q * x).sum::<f64>() + data.q_const;
         Ok(Solution {

@@ -75,8 +75,7 @@ pub fn evaluate(s: &Scenario, plan: &Plan) -> Evaluation {
         let forwarded_bits = bits_per_rate * rate_rd;
         let secrecy_bits = bits_per_rate * (rate_rd - rate_re);
         buffer += received_bits - forwarded_bits;
-        let propulsion_w =
-            propulsion_power_w(s, &plan.velocity_mps[i], &plan.acceleration_mps2[i]);
+        let propulsion_w = propulsion_power_w(s, &plan.velocity_mps[i], &plan.acceleration_mps2[i]);
         secrecy += secrecy_bits;
         energy += propulsion_w * s.slot_s;
         received += received_bits;
@@ -93,7 +92,11 @@ pub fn evaluate(s: &Scenario, plan: &Plan) -> Evaluation {
             propulsion_w,
         });
     }
-    let see = if energy.is_finite() && energy > 0.0 { secrecy / energy } else { 0.0 };
+    let see = if energy.is_finite() && energy > 0.0 {
+        secrecy / energy
+    } else {
+        0.0
+    };
     Evaluation {
         secrecy_bits: secrecy,
         energy_j: energy,

@@ -156,7 +156,8 @@ impl Scenario {
         // An eavesdropper on top of the source: clamp to 1 m, the reference distance, so the
         // gain stays finite (the ground model is not meant for d < d0).
         let d = d.max(1.0);
-        self.ground_path_loss_constant * db_to_linear(self.reference_gain_db)
+        self.ground_path_loss_constant
+            * db_to_linear(self.reference_gain_db)
             * d.powf(-self.ground_path_loss_exponent)
             / self.noise_power_w()
     }

@@ -34,9 +34,17 @@ pub enum Violation {
     /// |a[n]| > a_max.
     Acceleration { n: usize, accel_mps2: f64 },
     /// A negative or above-peak power in slot n.
-    Power { n: usize, what: &'static str, power_w: f64 },
+    Power {
+        n: usize,
+        what: &'static str,
+        power_w: f64,
+    },
     /// Average source or relay power over budget (eqs. s_power, r_power).
-    Budget { what: &'static str, average_w: f64, budget_w: f64 },
+    Budget {
+        what: &'static str,
+        average_w: f64,
+        budget_w: f64,
+    },
     /// lambda[n] outside [0, 1].
     Schedule { n: usize, lambda: f64 },
     /// Forwarded more than received securely up to slot n (eq. casual_constraint).
@@ -112,13 +120,23 @@ pub fn validate_with(
         )));
         return out;
     }
-    let finite = plan.position_m.iter().chain(&plan.velocity_mps).chain(&plan.acceleration_mps2)
+    let finite = plan
+        .position_m
+        .iter()
+        .chain(&plan.velocity_mps)
+        .chain(&plan.acceleration_mps2)
         .all(|v| v.x.is_finite() && v.y.is_finite())
-        && plan.source_power_w.iter().chain(&plan.relay_power_w).chain(&plan.receive_fraction)
+        && plan
+            .source_power_w
+            .iter()
+            .chain(&plan.relay_power_w)
+            .chain(&plan.receive_fraction)
             .all(|x| x.is_finite())
         && plan.initial_buffer_bits.is_finite();
     if !finite {
-        out.push(Violation::NonFinite("plan holds NaN or infinite values".into()));
+        out.push(Violation::NonFinite(
+            "plan holds NaN or infinite values".into(),
+        ));
         return out;
     }
     let dt = s.slot_s;
@@ -131,17 +149,27 @@ pub fn validate_with(
         out.push(Violation::Final { error_m: ef });
     }
     for i in 0..n {
-        let (q, v, a) = (plan.position_m[i], plan.velocity_mps[i], plan.acceleration_mps2[i]);
+        let (q, v, a) = (
+            plan.position_m[i],
+            plan.velocity_mps[i],
+            plan.acceleration_mps2[i],
+        );
         let eq = (q + v * dt + a * (0.5 * dt * dt) - plan.position_m[i + 1]).norm();
         if eq > TOL_STATE {
             out.push(Violation::Position { n: i, error_m: eq });
         }
         let ev = (v + a * dt - plan.velocity_mps[i + 1]).norm();
         if ev > TOL_STATE {
-            out.push(Violation::Velocity { n: i, error_mps: ev });
+            out.push(Violation::Velocity {
+                n: i,
+                error_mps: ev,
+            });
         }
         if a.norm() > s.a_max_mps2 * (1.0 + TOL_REL) + 1e-9 {
-            out.push(Violation::Acceleration { n: i, accel_mps2: a.norm() });
+            out.push(Violation::Acceleration {
+                n: i,
+                accel_mps2: a.norm(),
+            });
         }
     }
     let v_end = velocity_final.unwrap_or(plan.velocity_mps[0]);
@@ -151,7 +179,10 @@ pub fn validate_with(
     }
     for (i, v) in plan.velocity_mps.iter().enumerate() {
         if v.norm() > s.v_max_mps * (1.0 + TOL_REL) + 1e-9 {
-            out.push(Violation::Speed { n: i, speed_mps: v.norm() });
+            out.push(Violation::Speed {
+                n: i,
+                speed_mps: v.norm(),
+            });
         }
         if v.norm() == 0.0 && i < n {
             out.push(Violation::Stall { n: i });
@@ -161,10 +192,18 @@ pub fn validate_with(
     for i in 0..n {
         let (ps, pr) = (plan.source_power_w[i], plan.relay_power_w[i]);
         if ps < 0.0 || ps > peak_s * (1.0 + TOL_REL) {
-            out.push(Violation::Power { n: i, what: "source", power_w: ps });
+            out.push(Violation::Power {
+                n: i,
+                what: "source",
+                power_w: ps,
+            });
         }
         if pr < 0.0 || pr > peak_r * (1.0 + TOL_REL) {
-            out.push(Violation::Power { n: i, what: "relay", power_w: pr });
+            out.push(Violation::Power {
+                n: i,
+                what: "relay",
+                power_w: pr,
+            });
         }
         let l = plan.receive_fraction[i];
         if !(0.0..=1.0).contains(&l) {
@@ -174,17 +213,34 @@ pub fn validate_with(
     let budget = |what: &'static str, p: &[f64], budget_w: f64, out: &mut Vec<Violation>| {
         let average_w = p.iter().sum::<f64>() / n as f64;
         if average_w > budget_w * (1.0 + TOL_REL) {
-            out.push(Violation::Budget { what, average_w, budget_w });
+            out.push(Violation::Budget {
+                what,
+                average_w,
+                budget_w,
+            });
         }
     };
-    budget("source", &plan.source_power_w, s.source_power_avg_w(), &mut out);
-    budget("relay", &plan.relay_power_w, s.relay_power_avg_w(), &mut out);
+    budget(
+        "source",
+        &plan.source_power_w,
+        s.source_power_avg_w(),
+        &mut out,
+    );
+    budget(
+        "relay",
+        &plan.relay_power_w,
+        s.relay_power_avg_w(),
+        &mut out,
+    );
     // Causality (eq. casual_constraint): forwarded in slot n <= buffer after slot n-1.
     let eval = evaluate(s, plan);
     let mut buffer = plan.initial_buffer_bits;
     for (i, f) in eval.slots.iter().enumerate() {
         if f.forwarded_bits > buffer + TOL_BITS {
-            out.push(Violation::Causality { n: i, deficit_bits: f.forwarded_bits - buffer });
+            out.push(Violation::Causality {
+                n: i,
+                deficit_bits: f.forwarded_bits - buffer,
+            });
         }
         buffer = f.buffer_bits;
     }

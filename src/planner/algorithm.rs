@@ -41,7 +41,12 @@ impl Solvers {
     pub fn new() -> Self {
         let lp = SolverSettings::default();
         // Each step is judged by the model afterwards, so moderate accuracy suffices.
-        let conic = SolverSettings { tol_gap_abs: 1e-7, tol_gap_rel: 1e-7, tol_feas: 1e-8, ..SolverSettings::default() };
+        let conic = SolverSettings {
+            tol_gap_abs: 1e-7,
+            tol_gap_rel: 1e-7,
+            tol_feas: 1e-8,
+            ..SolverSettings::default()
+        };
         Solvers {
             schedule: Solver::new(lp),
             power: Solver::new(conic.clone()),
@@ -72,15 +77,25 @@ pub fn score(ctx: &Context, it: &Iterate) -> Option<f64> {
 /// priced at the mean power of the slots that use it, so the LP can switch it.
 fn offered(p: &[f64], budget_w: f64) -> Vec<f64> {
     let used: Vec<f64> = p.iter().copied().filter(|&x| x > 1e-12).collect();
-    let typical = if used.is_empty() { budget_w } else { used.iter().sum::<f64>() / used.len() as f64 };
-    p.iter().map(|&x| if x > 1e-12 { x } else { typical }).collect()
+    let typical = if used.is_empty() {
+        budget_w
+    } else {
+        used.iter().sum::<f64>() / used.len() as f64
+    };
+    p.iter()
+        .map(|&x| if x > 1e-12 { x } else { typical })
+        .collect()
 }
 
 pub(super) fn se_rates(ctx: &Context, ps_w: &[f64]) -> Vec<f64> {
     ps_w.iter()
         .map(|&p| {
             (0..ctx.k())
-                .map(|k| crate::model::channel::log2_1p(ctx.scenario.source_eavesdropper_snr_per_w(k) * p))
+                .map(|k| {
+                    crate::model::channel::log2_1p(
+                        ctx.scenario.source_eavesdropper_snr_per_w(k) * p,
+                    )
+                })
                 .fold(0.0, f64::max)
         })
         .collect()
@@ -103,8 +118,11 @@ fn schedule_and_power(
             &offered(&cur.ps_w, s.source_power_avg_w()),
             &offered(&cur.pr_w, s.relay_power_avg_w()),
         );
-        let relaxed = schedule::solve(&mut sol.schedule, ctx, &links)
-            .map_err(|e| PlanError::Solver { step: "schedule (P1.1)", source: e })?;
+        let relaxed =
+            schedule::solve(&mut sol.schedule, ctx, &links).map_err(|e| PlanError::Solver {
+                step: "schedule (P1.1)",
+                source: e,
+            })?;
         cand.lambda = schedule::round(&relaxed, s.subslots);
     }
     if blocks.power {
@@ -113,8 +131,11 @@ fn schedule_and_power(
         inp.lambda = &lambda;
         let mut last = f64::NEG_INFINITY;
         for _ in 0..POWER_STEPS {
-            let (ps, pr, obj) = power::step(&mut sol.power, ctx, &inp)
-                .map_err(|e| PlanError::Solver { step: "power (P1.2.2)", source: e })?;
+            let (ps, pr, obj) =
+                power::step(&mut sol.power, ctx, &inp).map_err(|e| PlanError::Solver {
+                    step: "power (P1.2.2)",
+                    source: e,
+                })?;
             inp.ps = ps;
             inp.pr = pr;
             if (obj - last).abs() <= 1e-7 * obj.abs().max(1e-9) {
@@ -173,7 +194,10 @@ pub fn run(ctx: &Context, start: Iterate, blocks: Blocks) -> Result<RunResult, P
             accept_best(ctx, &mut cur, &mut see, vec![cand]);
             if !improved && blocks.schedule && blocks.power {
                 // The new schedule did not pay: improve the powers for the old one.
-                let only_power = Blocks { schedule: false, ..blocks };
+                let only_power = Blocks {
+                    schedule: false,
+                    ..blocks
+                };
                 let cand = schedule_and_power(ctx, &mut sol, &cur, only_power)?;
                 accept_best(ctx, &mut cur, &mut see, vec![cand]);
             }
@@ -184,14 +208,32 @@ pub fn run(ctx: &Context, start: Iterate, blocks: Blocks) -> Result<RunResult, P
             let mu = see * ctx.units.power_w / s.bandwidth_hz;
             if s.joint_step {
                 if let Ok(step) = joint::step(&mut sol.joint, ctx, &cur, mu) {
-                    let moved = Iterate { traj: step.traj, ps_w: step.ps_w, pr_w: step.pr_w, lambda: cur.lambda.clone() };
-                    accept_best(ctx, &mut cur, &mut see, reattach(ctx, moved, &step.rd_floor));
+                    let moved = Iterate {
+                        traj: step.traj,
+                        ps_w: step.ps_w,
+                        pr_w: step.pr_w,
+                        lambda: cur.lambda.clone(),
+                    };
+                    accept_best(
+                        ctx,
+                        &mut cur,
+                        &mut see,
+                        reattach(ctx, moved, &step.rd_floor),
+                    );
                 }
             } else {
                 let se = se_rates(ctx, &cur.ps_w);
                 if let Ok(step) = trajectory::step(&mut sol.trajectory, ctx, &cur, &se, mu) {
-                    let moved = Iterate { traj: step.traj, ..cur.clone() };
-                    accept_best(ctx, &mut cur, &mut see, reattach(ctx, moved, &step.rd_floor));
+                    let moved = Iterate {
+                        traj: step.traj,
+                        ..cur.clone()
+                    };
+                    accept_best(
+                        ctx,
+                        &mut cur,
+                        &mut see,
+                        reattach(ctx, moved, &step.rd_floor),
+                    );
                 }
             }
         }
@@ -201,5 +243,10 @@ pub fn run(ctx: &Context, start: Iterate, blocks: Blocks) -> Result<RunResult, P
             break;
         }
     }
-    Ok(RunResult { iterate: cur, see_bits_per_joule: see, history, iterations })
+    Ok(RunResult {
+        iterate: cur,
+        see_bits_per_joule: see,
+        history,
+        iterations,
+    })
 }

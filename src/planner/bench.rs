@@ -28,7 +28,10 @@ pub fn subproblem_times(s: &Scenario) -> Result<[f64; 4], PlanError> {
     let err = |step| move |source| PlanError::Solver { step, source };
     let t0 = Instant::now();
     let links = Links::at(&ctx, &it.traj.q, &it.ps_w, &it.pr_w);
-    it.lambda = schedule::round(&schedule::solve(&mut sol.schedule, &ctx, &links).map_err(err("schedule"))?, s.subslots);
+    it.lambda = schedule::round(
+        &schedule::solve(&mut sol.schedule, &ctx, &links).map_err(err("schedule"))?,
+        s.subslots,
+    );
     let t1 = Instant::now();
     let inp = power::PowerInput::at(&ctx, &it);
     let (ps, pr, _) = power::step(&mut sol.power, &ctx, &inp).map_err(err("power"))?;

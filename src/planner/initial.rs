@@ -19,7 +19,9 @@ pub fn straight(ctx: &Context) -> Trajectory {
     let dt = ctx.scenario.slot_s;
     let v = (qf - q0) / (n as f64 * dt);
     Trajectory {
-        q: (0..=n).map(|i| q0 + (qf - q0) * (i as f64 / n as f64)).collect(),
+        q: (0..=n)
+            .map(|i| q0 + (qf - q0) * (i as f64 / n as f64))
+            .collect(),
         v: vec![v; n + 1],
         a: vec![Vector2::zeros(); n],
     }
@@ -35,7 +37,11 @@ pub fn double_circular_waypoints(ctx: &Context, laps: u32) -> Option<Vec<Vector2
     let (q0, qf) = (ctx.mission.start_xy_m, ctx.mission.final_xy_m);
     let speed = min_power_speed_mps(s).min(s.v_max_mps * 0.95);
     let length = (qf - q0).norm();
-    let dir = if length > 1e-9 { (qf - q0) / length } else { Vector2::new(1.0, 0.0) };
+    let dir = if length > 1e-9 {
+        (qf - q0) / length
+    } else {
+        Vector2::new(1.0, 0.0)
+    };
     let normal = Vector2::new(-dir.y, dir.x);
     // N_s: the segment's slots, rounded to the parity of N so both circles get N_c slots.
     let mut ns = (length / (speed * dt)).round() as usize;
@@ -87,6 +93,9 @@ pub fn project(ctx: &Context, waypoints: &[Vector2<f64>]) -> Result<Trajectory, 
     }
     m.minimize(cost);
     let mut solver = Solver::new(SolverSettings::default());
-    let sol = solver.solve(&m).map_err(|e| PlanError::Solver { step: "initial trajectory", source: e })?;
+    let sol = solver.solve(&m).map_err(|e| PlanError::Solver {
+        step: "initial trajectory",
+        source: e,
+    })?;
     Ok(kin.read(&sol, ctx))
 }

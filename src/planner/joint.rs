@@ -29,7 +29,12 @@ pub struct JointStep {
     pub rd_floor: Vec<f64>,
 }
 
-pub fn step(solver: &mut Solver, ctx: &Context, cur: &Iterate, mu: f64) -> Result<JointStep, ConicError> {
+pub fn step(
+    solver: &mut Solver,
+    ctx: &Context,
+    cur: &Iterate,
+    mu: f64,
+) -> Result<JointStep, ConicError> {
     let s = ctx.scenario;
     let u = ctx.units;
     let n = ctx.n();
@@ -37,7 +42,11 @@ pub fn step(solver: &mut Solver, ctx: &Context, cur: &Iterate, mu: f64) -> Resul
     let h2 = (s.altitude_m / u.length_m).powi(2);
     let wd = s.destination_xy_m / u.length_m;
     let ws = s.source_xy_m / u.length_m;
-    let we: Vec<_> = s.eavesdroppers_xy_m.iter().map(|w| w / u.length_m).collect();
+    let we: Vec<_> = s
+        .eavesdroppers_xy_m
+        .iter()
+        .map(|w| w / u.length_m)
+        .collect();
     let (cap_s, cap_r) = (ctx.source_cap(), ctx.relay_cap());
     let mut m = Model::new();
     let kin = Kinematics::add(&mut m, ctx);
@@ -82,7 +91,9 @@ pub fn step(solver: &mut Solver, ctx: &Context, cur: &Iterate, mu: f64) -> Resul
         let off = if fwd { 0.0 } else { LOOSE };
         m.le(
             sv,
-            Affine::term(t_rd, 1.0).plus(u_rd, -1.0 / (um * LN2)).plus_const(-um.log2() + 1.0 / LN2 + off),
+            Affine::term(t_rd, 1.0)
+                .plus(u_rd, -1.0 / (um * LN2))
+                .plus_const(-um.log2() + 1.0 / LN2 + off),
         );
         // UAV -> E_k: w >= tangent of log2(u + c p) at (u_m, p_m) - log2 u_re,k.
         let w = m.var();
@@ -113,7 +124,10 @@ pub fn step(solver: &mut Solver, ctx: &Context, cur: &Iterate, mu: f64) -> Resul
         // the (concave) S -> E rate at p_m (eq. se_ub), worst eavesdropper.
         let um = (qm - ws).norm_squared() + h2;
         let t_sr = m.var();
-        m.le_ln(t_sr * LN2, Affine::term(u_sr, 1.0).plus(ps[i], ctx.g_source));
+        m.le_ln(
+            t_sr * LN2,
+            Affine::term(u_sr, 1.0).plus(ps[i], ctx.g_source),
+        );
         let e_se = m.var();
         for k in 0..ctx.k() {
             let h = ctx.h_se[k];
@@ -123,7 +137,12 @@ pub fn step(solver: &mut Solver, ctx: &Context, cur: &Iterate, mu: f64) -> Resul
         }
         reward.add_term(e_se, -SLACK_PRESSURE);
         // Received bits are clipped at zero where lambda = 0 so the pattern stays.
-        let recv_off = if rcv { 0.0 } else { LOOSE };
+        let gain0 = (ctx.g_source * psm / um).ln_1p() / LN2
+            - (0..ctx.k())
+                .map(|k| (ctx.h_se[k] * psm).ln_1p() / LN2)
+                .fold(0.0, f64::max);
+        let clip = !rcv || gain0 <= 0.0;
+        let recv_off = if clip { LOOSE } else { 0.0 };
         let r = m.var();
         m.le(
             r,
@@ -132,7 +151,8 @@ pub fn step(solver: &mut Solver, ctx: &Context, cur: &Iterate, mu: f64) -> Resul
                 .plus(e_se, -1.0)
                 .plus_const(-um.log2() + 1.0 / LN2 + recv_off),
         );
-        m.le(r, if rcv { LOOSE } else { 0.0 });
+        m.le(r, if clip { 0.0 } else { LOOSE });
+        reward.add_term(r, SLACK_PRESSURE);
         let forwarded = Affine::term(sv, 1.0 - l);
         m.le(forwarded.clone(), prev.clone());
         let b = m.var();
@@ -146,8 +166,14 @@ pub fn step(solver: &mut Solver, ctx: &Context, cur: &Iterate, mu: f64) -> Resul
     let sol = solver.solve(&m)?;
     Ok(JointStep {
         traj: kin.read(&sol, ctx),
-        ps_w: ps.iter().map(|&v| sol.value(v).clamp(0.0, cap_s) * u.source_w).collect(),
-        pr_w: pr.iter().map(|&v| sol.value(v).clamp(0.0, cap_r) * u.relay_w).collect(),
+        ps_w: ps
+            .iter()
+            .map(|&v| sol.value(v).clamp(0.0, cap_s) * u.source_w)
+            .collect(),
+        pr_w: pr
+            .iter()
+            .map(|&v| sol.value(v).clamp(0.0, cap_r) * u.relay_w)
+            .collect(),
         rd_floor: s_vars.iter().map(|&v| sol.value(v).max(0.0)).collect(),
     })
 }

@@ -38,11 +38,19 @@ impl Kinematics {
         let cv_a = u.accel_mps2 * dt / u.velocity_mps;
         for i in 0..n {
             for (q, v, a) in [(&k.qx, &k.vx, &k.ax), (&k.qy, &k.vy, &k.ay)] {
-                m.eq(Affine::sum([(q[i + 1], 1.0), (q[i], -1.0), (v[i], -cq_v), (a[i], -cq_a)]));
+                m.eq(Affine::sum([
+                    (q[i + 1], 1.0),
+                    (q[i], -1.0),
+                    (v[i], -cq_v),
+                    (a[i], -cq_a),
+                ]));
                 m.eq(Affine::sum([(v[i + 1], 1.0), (v[i], -1.0), (a[i], -cv_a)]));
             }
         }
-        let (q0, qf) = (ctx.mission.start_xy_m / u.length_m, ctx.mission.final_xy_m / u.length_m);
+        let (q0, qf) = (
+            ctx.mission.start_xy_m / u.length_m,
+            ctx.mission.final_xy_m / u.length_m,
+        );
         m.eq(Affine::from(k.qx[0]) - q0.x);
         m.eq(Affine::from(k.qy[0]) - q0.y);
         m.eq(Affine::from(k.qx[n]) - qf.x);
@@ -81,7 +89,10 @@ impl Kinematics {
     pub fn read(&self, sol: &Solution, ctx: &Context) -> Trajectory {
         let u = ctx.units;
         let vec = |x: &[Var], y: &[Var], scale: f64| -> Vec<Vector2<f64>> {
-            x.iter().zip(y).map(|(a, b)| Vector2::new(sol.value(*a), sol.value(*b)) * scale).collect()
+            x.iter()
+                .zip(y)
+                .map(|(a, b)| Vector2::new(sol.value(*a), sol.value(*b)) * scale)
+                .collect()
         };
         Trajectory {
             q: vec(&self.qx, &self.qy, u.length_m),

@@ -14,13 +14,13 @@ mod algorithm;
 pub mod bench;
 mod context;
 mod initial;
+mod joint;
 mod kinematics;
 mod mission;
 mod power;
 mod repair;
 mod schedule;
 mod trajectory;
-mod joint;
 
 use std::fmt;
 use std::str::FromStr;
@@ -70,7 +70,9 @@ impl FromStr for Design {
             "proposed" => Ok(Design::Proposed),
             "dcf" => Ok(Design::Dcf),
             "sf" => Ok(Design::Sf),
-            other => Err(format!("unknown design '{other}': expected proposed, dcf or sf")),
+            other => Err(format!(
+                "unknown design '{other}': expected proposed, dcf or sf"
+            )),
         }
     }
 }
@@ -110,19 +112,34 @@ pub fn plan(s: &Scenario, design: Design) -> Result<PlanOutcome, PlanError> {
 }
 
 /// Plans an explicit mission (a replan from the current state).
-pub fn plan_mission(s: &Scenario, mission: &Mission, design: Design) -> Result<PlanOutcome, PlanError> {
+pub fn plan_mission(
+    s: &Scenario,
+    mission: &Mission,
+    design: Design,
+) -> Result<PlanOutcome, PlanError> {
     let ctx = Context::new(s, mission.clone());
     let starts = starts(&ctx, design)?;
     let blocks = match design {
-        Design::Proposed => Blocks { schedule: true, power: true, trajectory: true },
-        Design::Dcf | Design::Sf => Blocks { schedule: true, power: true, trajectory: false },
+        Design::Proposed => Blocks {
+            schedule: true,
+            power: true,
+            trajectory: true,
+        },
+        Design::Dcf | Design::Sf => Blocks {
+            schedule: true,
+            power: true,
+            trajectory: false,
+        },
     };
     let mut best: Option<(algorithm::RunResult, String)> = None;
     let mut errors = Vec::new();
     for (name, start) in starts {
         match algorithm::run(&ctx, start, blocks) {
             Ok(r) if r.see_bits_per_joule.is_finite() => {
-                if best.as_ref().is_none_or(|(b, _)| r.see_bits_per_joule > b.see_bits_per_joule) {
+                if best
+                    .as_ref()
+                    .is_none_or(|(b, _)| r.see_bits_per_joule > b.see_bits_per_joule)
+                {
                     best = Some((r, name));
                 }
             }
@@ -136,10 +153,23 @@ pub fn plan_mission(s: &Scenario, mission: &Mission, design: Design) -> Result<P
     let plan = run.iterate.to_plan(&ctx);
     let violations = validate_with(s, &plan, mission.final_velocity_mps);
     if !violations.is_empty() {
-        return Err(PlanError::NoValidPlan(violations.iter().map(|v| v.to_string()).collect::<Vec<_>>().join("; ")));
+        return Err(PlanError::NoValidPlan(
+            violations
+                .iter()
+                .map(|v| v.to_string())
+                .collect::<Vec<_>>()
+                .join("; "),
+        ));
     }
     let evaluation = evaluate(s, &plan);
-    Ok(PlanOutcome { design, plan, evaluation, iterations: run.iterations, history: run.history, start })
+    Ok(PlanOutcome {
+        design,
+        plan,
+        evaluation,
+        iterations: run.iterations,
+        history: run.history,
+        start,
+    })
 }
 
 /// Initial iterates: trajectory plus uniform powers at the budgets, all slots receiving and
@@ -155,7 +185,8 @@ fn starts(ctx: &Context, design: Design) -> Result<Vec<(String, Iterate)>, PlanE
     };
     let straight = || -> Result<Trajectory, PlanError> {
         let t = initial::straight(ctx);
-        let free = ctx.mission.start_velocity_mps.is_none() && ctx.mission.final_velocity_mps.is_none();
+        let free =
+            ctx.mission.start_velocity_mps.is_none() && ctx.mission.final_velocity_mps.is_none();
         if free && t.v[0].norm() <= s.v_max_mps && t.v[0].norm() > 0.0 {
             Ok(t)
         } else {

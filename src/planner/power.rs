@@ -28,10 +28,19 @@ impl<'a> PowerInput<'a> {
         let q = &it.traj.q;
         PowerInput {
             lambda: &it.lambda,
-            h_sr: (0..n).map(|i| ctx.g_source / ctx.sq(&q[i + 1], &s.source_xy_m)).collect(),
-            h_rd: (0..n).map(|i| ctx.g_relay / ctx.sq(&q[i + 1], &s.destination_xy_m)).collect(),
+            h_sr: (0..n)
+                .map(|i| ctx.g_source / ctx.sq(&q[i + 1], &s.source_xy_m))
+                .collect(),
+            h_rd: (0..n)
+                .map(|i| ctx.g_relay / ctx.sq(&q[i + 1], &s.destination_xy_m))
+                .collect(),
             h_re: (0..n)
-                .map(|i| s.eavesdroppers_xy_m.iter().map(|e| ctx.g_relay / ctx.sq(&q[i + 1], e)).collect())
+                .map(|i| {
+                    s.eavesdroppers_xy_m
+                        .iter()
+                        .map(|e| ctx.g_relay / ctx.sq(&q[i + 1], e))
+                        .collect()
+                })
                 .collect(),
             ps: it.ps_w.iter().map(|p| p / u.source_w).collect(),
             pr: it.pr_w.iter().map(|p| p / u.relay_w).collect(),
@@ -40,6 +49,8 @@ impl<'a> PowerInput<'a> {
 }
 
 const LN2: f64 = std::f64::consts::LN_2;
+/// A bound that never binds, for constraints switched off by the data (same pattern).
+const LOOSE: f64 = 1e3;
 
 /// One SCA step of (P1.2.2); returns the new scaled (ps, pr) and the surrogate objective.
 pub fn step(
@@ -76,9 +87,15 @@ pub fn step(
         sum_r.add_term(pr[i], 1.0);
         // r_rd <= log2(1 + h_rd p_r) (eq. slack_r_c): (r ln2, 1, 1 + h p) in K_exp.
         m.nonneg(r_rd[i]);
-        m.le_ln(r_rd[i] * LN2, Affine::constant(1.0).plus(pr[i], inp.h_rd[i]));
+        m.le_ln(
+            r_rd[i] * LN2,
+            Affine::constant(1.0).plus(pr[i], inp.h_rd[i]),
+        );
         m.nonneg(t_sr[i]);
-        m.le_ln(t_sr[i] * LN2, Affine::constant(1.0).plus(ps[i], inp.h_sr[i]));
+        m.le_ln(
+            t_sr[i] * LN2,
+            Affine::constant(1.0).plus(ps[i], inp.h_sr[i]),
+        );
         // Worst eavesdropper: e >= linearised log2(1 + h p) for every k (eqs. re_ub, se_ub).
         for k in 0..k_eve {
             let (h, p0) = (inp.h_re[i][k], inp.pr[i]);
@@ -97,7 +114,26 @@ pub fn step(
         // Causality (eq. casual_c_r_p), banded.
         let forwarded = Affine::term(r_rd[i], 1.0 - l);
         m.le(forwarded.clone(), prev.clone());
-        let received = Affine::sum([(t_sr[i], l), (e_se[i], -l)]);
+        // Secure bits received, [r_SR - r_SE]^+: where the bound is not positive at the
+        // current point the slot counts as receiving nothing (r <= 0), keeping the chain
+        // feasible (an eavesdropper next to the source).
+        let gain0 = (inp.h_sr[i] * inp.ps[i]).ln_1p() / LN2
+            - (0..k_eve)
+                .map(|k| (ctx.h_se[k] * inp.ps[i]).ln_1p() / LN2)
+                .fold(0.0, f64::max);
+        let clip = gain0 <= 0.0;
+        let r = m.var();
+        m.le(
+            r,
+            Affine::sum([(t_sr[i], 1.0), (e_se[i], -1.0)]).plus_const(if clip {
+                LOOSE
+            } else {
+                0.0
+            }),
+        );
+        m.le(r, if clip { 0.0 } else { LOOSE });
+        reward.add_term(r, 1e-9);
+        let received = Affine::term(r, l);
         let next = prev + received - forwarded;
         m.eq(Affine::from(buffer[i]) - next);
         prev = buffer[i].into();

@@ -12,7 +12,10 @@ const MARGIN: f64 = 1e-9;
 pub fn repair(ctx: &Context, it: &mut Iterate) {
     let s = ctx.scenario;
     let n = ctx.n();
-    for (p, budget) in [(&mut it.ps_w, s.source_power_avg_w()), (&mut it.pr_w, s.relay_power_avg_w())] {
+    for (p, budget) in [
+        (&mut it.ps_w, s.source_power_avg_w()),
+        (&mut it.pr_w, s.relay_power_avg_w()),
+    ] {
         for x in p.iter_mut() {
             if !x.is_finite() || *x < 0.0 {
                 *x = 0.0;

@@ -22,7 +22,10 @@ pub fn solve(solver: &mut Solver, ctx: &Context, links: &Links) -> Result<Vec<f6
         m.nonneg(lambda[i]);
         m.le(lambda[i], 1.0);
         // (1 - lambda) secrecy, constant dropped.
-        reward.add_term(lambda[i], -secrecy / n as f64 + RECEIVE_TIE_BREAK * recv / n as f64);
+        reward.add_term(
+            lambda[i],
+            -secrecy / n as f64 + RECEIVE_TIE_BREAK * recv / n as f64,
+        );
         // forwarded (1 - lambda) rd <= buffer before the slot (eq. casual_c_lambda).
         let forwarded = Affine::constant(rd).plus(lambda[i], -rd);
         m.le(forwarded.clone(), prev.clone());
@@ -33,7 +36,10 @@ pub fn solve(solver: &mut Solver, ctx: &Context, links: &Links) -> Result<Vec<f6
     }
     m.maximize(reward);
     let sol: Solution = solver.solve(&m)?;
-    Ok(lambda.iter().map(|&v| sol.value(v).clamp(0.0, 1.0)).collect())
+    Ok(lambda
+        .iter()
+        .map(|&v| sol.value(v).clamp(0.0, 1.0))
+        .collect())
 }
 
 /// The paper's sub-slot rounding with `subslots` (eta) sub-slots per slot, rounding the

@@ -15,6 +15,8 @@ const LN2: f64 = std::f64::consts::LN_2;
 const SLACK_PRESSURE: f64 = 1e-7;
 /// Smallest scaled SNR constant in the eavesdropper cone (ln c must be finite).
 const MIN_SNR: f64 = 1e-9;
+/// A bound that never binds, for constraints switched off by the data (same pattern).
+const LOOSE: f64 = 1e3;
 
 /// The result of one trajectory step.
 #[derive(Debug, Clone)]
@@ -40,7 +42,11 @@ pub fn step(
     let h2 = (s.altitude_m / u.length_m).powi(2);
     let wd = s.destination_xy_m / u.length_m;
     let ws = s.source_xy_m / u.length_m;
-    let we: Vec<_> = s.eavesdroppers_xy_m.iter().map(|w| w / u.length_m).collect();
+    let we: Vec<_> = s
+        .eavesdroppers_xy_m
+        .iter()
+        .map(|w| w / u.length_m)
+        .collect();
     let mut m = Model::new();
     let kin = Kinematics::add(&mut m, ctx);
     let mut reward = Affine::zero();
@@ -89,7 +95,10 @@ pub fn step(
             m.exp_cone(z2, 1.0, y2);
             m.exp_cone(z1, 1.0, u_re);
             m.le(Affine::term(y1, 1.0).plus(y2, 1.0), 1.0);
-            m.le(Affine::constant(c_re.ln()).plus(w, -LN2), Affine::sum([(z1, 1.0), (z2, 1.0)]));
+            m.le(
+                Affine::constant(c_re.ln()).plus(w, -LN2),
+                Affine::sum([(z1, 1.0), (z2, 1.0)]),
+            );
             reward.add_term(u_re, SLACK_PRESSURE);
         }
         let _ = k_eve;
@@ -105,8 +114,17 @@ pub fn step(
         let b_sr = c_sr / (um * (um + c_sr) * LN2);
         let forwarded = Affine::term(sv, 1.0 - l);
         m.le(forwarded.clone(), prev.clone());
-        let received =
-            Affine::constant(l * (a_sr + b_sr * um - se_rate[i])).plus(u_sr, -l * b_sr);
+        // [.]^+ as in (P1.2.2): a slot whose bound is not positive receives nothing.
+        let clip = a_sr - se_rate[i] <= 0.0;
+        let r = m.var();
+        m.le(
+            r,
+            Affine::constant(a_sr + b_sr * um - se_rate[i] + if clip { LOOSE } else { 0.0 })
+                .plus(u_sr, -b_sr),
+        );
+        m.le(r, if clip { 0.0 } else { LOOSE });
+        reward.add_term(r, SLACK_PRESSURE);
+        let received = Affine::term(r, l);
         let b = m.var();
         m.eq(Affine::from(b) - (prev + received - forwarded));
         prev = b.into();
@@ -144,10 +162,16 @@ pub(super) fn add_propulsion(
         m.soc(r, vec![vx.into(), vy.into()]);
         m.pow_cone(e, 1.0, r, 1.0 / 3.0);
         // tau^2 <= ||v_m||^2 + 2 v_m'(v - v_m) (eqs. tao, v_lb).
-        let phi_v = Affine::constant(-vm.norm_squared()).plus(vx, 2.0 * vm.x).plus(vy, 2.0 * vm.y);
+        let phi_v = Affine::constant(-vm.norm_squared())
+            .plus(vx, 2.0 * vm.x)
+            .plus(vy, 2.0 * vm.y);
         m.rsoc(phi_v * 0.5, 1.0, vec![tau.into()]);
         m.rsoc(tau, Affine::term(yv, 0.5), vec![Affine::constant(1.0)]);
-        m.rsoc(Affine::term(za, 0.5), tau, vec![kin.ax[jv].into(), kin.ay[jv].into()]);
+        m.rsoc(
+            Affine::term(za, 0.5),
+            tau,
+            vec![kin.ax[jv].into(), kin.ay[jv].into()],
+        );
         reward.add_term(e, -mu * k1 / nf);
         reward.add_term(yv, -mu * k2 / nf);
         reward.add_term(za, -mu * k3 / nf);

@@ -1,0 +1,111 @@
+//! Algorithm 1 and the benchmarks on the paper's scenario and on harder geometry.
+
+use nalgebra::Vector2;
+use relay_planner::model::validate::validate;
+use relay_planner::model::{evaluate, Scenario};
+use relay_planner::planner::{plan, Design};
+
+/// A short mission (60 slots, 1.2 km apart) that plans in a few seconds.
+fn short() -> Scenario {
+    let mut s = Scenario::paper();
+    s.horizon_s = 60.0;
+    s.start_xy_m = Vector2::new(-600.0, -200.0);
+    s.final_xy_m = Vector2::new(600.0, -200.0);
+    s.source_xy_m = Vector2::new(-500.0, 0.0);
+    s.destination_xy_m = Vector2::new(500.0, 0.0);
+    s.eavesdroppers_xy_m = vec![Vector2::new(200.0, -200.0)];
+    s
+}
+
+fn assert_valid_and_finite(s: &Scenario, design: Design) -> f64 {
+    let out = plan(s, design).unwrap_or_else(|e| panic!("{design}: {e}"));
+    let v = validate(s, &out.plan);
+    assert!(v.is_empty(), "{design}: {v:?}");
+    let e = evaluate(s, &out.plan);
+    assert!(
+        e.see_bits_per_joule.is_finite() && e.energy_j.is_finite() && e.secrecy_bits.is_finite()
+    );
+    assert_eq!(e, out.evaluation);
+    e.see_bits_per_joule
+}
+
+#[test]
+fn paper_t100_beats_the_paper_and_keeps_its_ordering() {
+    let mut s = Scenario::paper();
+    s.horizon_s = 100.0;
+    let proposed = assert_valid_and_finite(&s, Design::Proposed);
+    let dcf = assert_valid_and_finite(&s, Design::Dcf);
+    let sf = assert_valid_and_finite(&s, Design::Sf);
+    assert!(
+        proposed >= 12.27e3,
+        "proposed {proposed} bit/J below the paper's 12.27 kbit/J"
+    );
+    assert!(
+        proposed > dcf && dcf > sf,
+        "ordering: {proposed} > {dcf} > {sf}"
+    );
+}
+
+#[test]
+fn see_is_monotone_over_outer_iterations_and_the_schedule_is_on_the_subslot_grid() {
+    let s = short();
+    let out = plan(&s, Design::Proposed).expect("plans");
+    assert!(out.iterations >= 2);
+    for w in out.history.windows(2) {
+        assert!(w[1] >= w[0], "SEE dropped: {:?}", out.history);
+    }
+    let eta = s.subslots as f64;
+    for &l in &out.plan.receive_fraction {
+        assert!(
+            ((l * eta).round() - l * eta).abs() < 1e-9,
+            "lambda {l} not a multiple of 1/{eta}"
+        );
+    }
+    // The trajectory step must pay off against the fixed double circle.
+    let dcf = plan(&s, Design::Dcf).expect("plans");
+    assert!(out.evaluation.see_bits_per_joule > dcf.evaluation.see_bits_per_joule);
+}
+
+#[test]
+fn same_inputs_give_the_same_plan() {
+    let s = short();
+    let a = plan(&s, Design::Proposed).expect("plans");
+    let b = plan(&s, Design::Proposed).expect("plans");
+    assert_eq!(a.plan, b.plan);
+    assert_eq!(a.history, b.history);
+}
+
+#[test]
+fn two_eavesdroppers_plan_and_validate() {
+    let mut s = short();
+    s.eavesdroppers_xy_m.push(Vector2::new(-200.0, 250.0));
+    let two = assert_valid_and_finite(&s, Design::Proposed);
+    let one = assert_valid_and_finite(&short(), Design::Proposed);
+    assert!(
+        two <= one * 1.001,
+        "a second eavesdropper cannot help: {two} vs {one}"
+    );
+}
+
+#[test]
+fn plain_algorithm_1_also_plans_validly() {
+    let mut s = short();
+    s.joint_step = false;
+    s.max_iterations = 15;
+    assert_valid_and_finite(&s, Design::Proposed);
+}
+
+#[test]
+fn degenerate_geometry_gives_valid_finite_plans() {
+    let base = short();
+    let mut on_source = base.clone();
+    on_source.eavesdroppers_xy_m = vec![base.source_xy_m];
+    let mut on_destination = base.clone();
+    on_destination.eavesdroppers_xy_m = vec![base.destination_xy_m];
+    let mut merged = base.clone();
+    merged.destination_xy_m = base.source_xy_m;
+    for s in [on_source, on_destination, merged] {
+        assert_valid_and_finite(&s, Design::Proposed);
+        assert_valid_and_finite(&s, Design::Sf);
+    }
+}
