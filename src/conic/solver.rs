@@ -281,6 +281,15 @@ impl Solver {
         &self.settings
     }
 
+    /// Changes the settings; a resident Clarabel instance is dropped if they differ
+    /// (Clarabel's settings are fixed at setup).
+    pub fn set_settings(&mut self, settings: SolverSettings) {
+        if settings != self.settings {
+            self.settings = settings;
+            self.resident = None;
+        }
+    }
+
     /// Solve `model`; `maximize` models report their maximum.
     pub fn solve(&mut self, model: &Model) -> Result<Solution, ConicError> {
         let data = assemble(model);

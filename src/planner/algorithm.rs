@@ -37,21 +37,35 @@ pub struct Solvers {
     pub joint: Solver,
 }
 
+/// Duality-gap tolerance of the first conic solves; every step is judged by the model
+/// afterwards, so early steps need little accuracy.
+const GAP_TOL_START: f64 = 1e-4;
+/// Tightest gap tolerance: reached before convergence is declared.
+const GAP_TOL_END: f64 = 1e-8;
+
+fn conic_settings(gap: f64) -> SolverSettings {
+    SolverSettings {
+        tol_gap_abs: gap,
+        tol_gap_rel: gap,
+        tol_feas: 1e-8,
+        ..SolverSettings::default()
+    }
+}
+
 impl Solvers {
     pub fn new() -> Self {
-        let lp = SolverSettings::default();
-        // Each step is judged by the model afterwards, so moderate accuracy suffices.
-        let conic = SolverSettings {
-            tol_gap_abs: 1e-7,
-            tol_gap_rel: 1e-7,
-            tol_feas: 1e-8,
-            ..SolverSettings::default()
-        };
         Solvers {
-            schedule: Solver::new(lp),
-            power: Solver::new(conic.clone()),
-            trajectory: Solver::new(conic.clone()),
-            joint: Solver::new(conic),
+            schedule: Solver::new(SolverSettings::default()),
+            power: Solver::new(conic_settings(GAP_TOL_START)),
+            trajectory: Solver::new(conic_settings(GAP_TOL_START)),
+            joint: Solver::new(conic_settings(GAP_TOL_START)),
+        }
+    }
+
+    /// Sets the gap tolerance of the three conic subproblems.
+    fn set_gap(&mut self, gap: f64) {
+        for s in [&mut self.power, &mut self.trajectory, &mut self.joint] {
+            s.set_settings(conic_settings(gap));
         }
     }
 }
@@ -184,15 +198,17 @@ pub fn run(ctx: &Context, start: Iterate, blocks: Blocks) -> Result<RunResult, P
     let mut see = score(ctx, &cur).unwrap_or(f64::NEG_INFINITY);
     let mut history = vec![see];
     let mut iterations = 0;
+    let mut gap = GAP_TOL_START;
     while iterations < s.max_iterations {
         iterations += 1;
         let before = see;
         // Steps 3-4: scheduling (P1.1) and power (P1.2.2).
         if blocks.schedule || blocks.power {
             let cand = schedule_and_power(ctx, &mut sol, &cur, blocks)?;
+            let cand_lambda = cand.lambda.clone();
             let improved = score(ctx, &cand).is_some_and(|v| v > see);
             accept_best(ctx, &mut cur, &mut see, vec![cand]);
-            if !improved && blocks.schedule && blocks.power {
+            if !improved && blocks.schedule && blocks.power && cand_lambda != cur.lambda {
                 // The new schedule did not pay: improve the powers for the old one.
                 let only_power = Blocks {
                     schedule: false,
@@ -240,7 +256,13 @@ pub fn run(ctx: &Context, start: Iterate, blocks: Blocks) -> Result<RunResult, P
         history.push(see);
         let gain = (see - before) / before.abs().max(1e-300);
         if before.is_finite() && gain < s.tolerance {
-            break;
+            // Coarse-to-fine: a stalled step may only be an inexact solve; converge only at
+            // the tightest solver accuracy.
+            if gap <= GAP_TOL_END {
+                break;
+            }
+            gap = (gap * 1e-2).max(GAP_TOL_END);
+            sol.set_gap(gap);
         }
     }
     Ok(RunResult {

@@ -17,8 +17,6 @@ use crate::conic::{Affine, ConicError, Model, Solver};
 
 const LN2: f64 = std::f64::consts::LN_2;
 const SLACK_PRESSURE: f64 = 1e-7;
-/// A bound that never binds, for constraints switched off by the schedule (same pattern).
-const LOOSE: f64 = 1e3;
 
 /// Trajectory and scaled powers from one joint step.
 #[derive(Debug, Clone)]
@@ -50,113 +48,131 @@ pub fn step(
     let (cap_s, cap_r) = (ctx.source_cap(), ctx.relay_cap());
     let mut m = Model::new();
     let kin = Kinematics::add(&mut m, ctx);
-    let ps = m.vars(n);
-    let pr = m.vars(n);
     let mut reward = Affine::zero();
     let mut prev = Affine::constant(ctx.buffer0);
     let mut sum_s = Affine::zero();
     let mut sum_r = Affine::zero();
     let mut s_vars = Vec::with_capacity(n);
+    let mut ps_vars = Vec::with_capacity(n);
+    let mut pr_vars = Vec::with_capacity(n);
     for i in 0..n {
         let j = i + 1;
         let l = cur.lambda[i];
         let qm = cur.traj.q[j] / u.length_m;
         let (qx, qy) = (kin.qx[j], kin.qy[j]);
         let (psm, prm) = (cur.ps_w[i] / u.source_w, cur.pr_w[i] / u.relay_w);
-        let fwd = l < 1.0;
-        let rcv = l > 0.0;
-        m.nonneg(ps[i]);
-        m.le(ps[i], if rcv { cap_s } else { 0.0 });
-        m.nonneg(pr[i]);
-        m.le(pr[i], if fwd { cap_r } else { 0.0 });
-        sum_s.add_term(ps[i], 1.0);
-        sum_r.add_term(pr[i], 1.0);
-        let u_rd = m.var();
-        let u_sr = m.var();
-        for (uv, w) in [(u_rd, wd), (u_sr, ws)] {
+        // Only the links the schedule uses enter the problem: an idle link's variables would
+        // have no objective pressure and leave cones without interior (NOTES, pitfalls). The
+        // pattern changes only when the schedule does.
+        let mut forwarded = Affine::zero();
+        let mut received = Affine::zero();
+        let mut sv_out = None;
+        let mut pr_out = None;
+        let mut ps_out = None;
+        if l < 1.0 {
+            let pr = m.var();
+            pr_out = Some(pr);
+            m.nonneg(pr);
+            m.le(pr, cap_r);
+            sum_r.add_term(pr, 1.0);
+            let u_rd = m.var();
             m.rsoc(
-                (Affine::from(uv) - h2) * 0.5,
+                (Affine::from(u_rd) - h2) * 0.5,
                 1.0,
-                vec![Affine::from(qx) - w.x, Affine::from(qy) - w.y],
+                vec![Affine::from(qx) - wd.x, Affine::from(qy) - wd.y],
             );
+            // UAV -> D: s <= log2(u + c p) - log2(u_m) - (u - u_m) / (u_m ln 2).
+            let um = (qm - wd).norm_squared() + h2;
+            let t_rd = m.var();
+            m.le_ln(t_rd * LN2, Affine::term(u_rd, 1.0).plus(pr, ctx.g_relay));
+            let sv = m.var();
+            sv_out = Some(sv);
+            m.nonneg(sv);
+            m.le(
+                sv,
+                Affine::term(t_rd, 1.0)
+                    .plus(u_rd, -1.0 / (um * LN2))
+                    .plus_const(-um.log2() + 1.0 / LN2),
+            );
+            // UAV -> E_k: w >= tangent of log2(u + c p) at (u_m, p_m) - log2 u_re,k.
+            let w = m.var();
+            for wk in &we {
+                let d = qm - wk;
+                let um = d.norm_squared() + h2;
+                let u_re = m.var();
+                let phi = Affine::constant(d.norm_squared() + h2 - 2.0 * d.dot(&qm))
+                    .plus(qx, 2.0 * d.x)
+                    .plus(qy, 2.0 * d.y);
+                m.le(u_re, phi);
+                let nlog = m.var(); // >= -log2 u_re
+                m.exp_cone(Affine::term(nlog, -LN2), 1.0, u_re);
+                let base = um + ctx.g_relay * prm;
+                let g = 1.0 / (base * LN2);
+                let tangent = Affine::constant(base.log2() - g * (um + ctx.g_relay * prm))
+                    .plus(u_re, g)
+                    .plus(pr, g * ctx.g_relay)
+                    .plus(nlog, 1.0);
+                m.ge(w, tangent);
+                reward.add_term(u_re, SLACK_PRESSURE);
+            }
+            reward.add_term(sv, (1.0 - l) / nf);
+            reward.add_term(w, -(1.0 - l) / nf - SLACK_PRESSURE);
+            reward.add_term(u_rd, -SLACK_PRESSURE);
+            forwarded = Affine::term(sv, 1.0 - l);
         }
-        // UAV -> D: s <= log2(u + c p) - log2(u_m) - (u - u_m) / (u_m ln 2).
-        let um = (qm - wd).norm_squared() + h2;
-        let t_rd = m.var();
-        m.le_ln(t_rd * LN2, Affine::term(u_rd, 1.0).plus(pr[i], ctx.g_relay));
-        let sv = m.var();
-        s_vars.push(sv);
-        m.nonneg(sv);
-        m.le(sv, if fwd { LOOSE } else { 0.0 });
-        let off = if fwd { 0.0 } else { LOOSE };
-        m.le(
-            sv,
-            Affine::term(t_rd, 1.0)
-                .plus(u_rd, -1.0 / (um * LN2))
-                .plus_const(-um.log2() + 1.0 / LN2 + off),
-        );
-        // UAV -> E_k: w >= tangent of log2(u + c p) at (u_m, p_m) - log2 u_re,k.
-        let w = m.var();
-        for wk in &we {
-            let d = qm - wk;
-            let um = d.norm_squared() + h2;
-            let u_re = m.var();
-            let phi = Affine::constant(d.norm_squared() + h2 - 2.0 * d.dot(&qm))
-                .plus(qx, 2.0 * d.x)
-                .plus(qy, 2.0 * d.y);
-            m.le(u_re, phi);
-            let nlog = m.var(); // >= -log2 u_re
-            m.exp_cone(Affine::term(nlog, -LN2), 1.0, u_re);
-            let base = um + ctx.g_relay * prm;
-            let g = 1.0 / (base * LN2);
-            let tangent = Affine::constant(base.log2() - g * (um + ctx.g_relay * prm))
-                .plus(u_re, g)
-                .plus(pr[i], g * ctx.g_relay)
-                .plus(nlog, 1.0);
-            m.ge(w, tangent);
-            reward.add_term(u_re, SLACK_PRESSURE);
+        if l > 0.0 {
+            let ps = m.var();
+            ps_out = Some(ps);
+            m.nonneg(ps);
+            m.le(ps, cap_s);
+            sum_s.add_term(ps, 1.0);
+            let u_sr = m.var();
+            m.rsoc(
+                (Affine::from(u_sr) - h2) * 0.5,
+                1.0,
+                vec![Affine::from(qx) - ws.x, Affine::from(qy) - ws.y],
+            );
+            reward.add_term(u_sr, -SLACK_PRESSURE);
+            // S -> UAV, secure bits: lower bound as for UAV -> D, minus the tangent of the
+            // (concave) S -> E rate at p_m (eq. se_ub), worst eavesdropper; [.]^+ by
+            // receiving nothing where the bound is not positive at the current point.
+            let um = (qm - ws).norm_squared() + h2;
+            let gain0 = (ctx.g_source * psm / um).ln_1p() / LN2
+                - (0..ctx.k())
+                    .map(|k| (ctx.h_se[k] * psm).ln_1p() / LN2)
+                    .fold(0.0, f64::max);
+            let r = m.var();
+            reward.add_term(r, SLACK_PRESSURE);
+            if gain0 > 0.0 {
+                let t_sr = m.var();
+                m.le_ln(t_sr * LN2, Affine::term(u_sr, 1.0).plus(ps, ctx.g_source));
+                let e_se = m.var();
+                for k in 0..ctx.k() {
+                    let h = ctx.h_se[k];
+                    let c0 = (h * psm).ln_1p() / LN2;
+                    let g = h / ((1.0 + h * psm) * LN2);
+                    m.ge(e_se, Affine::constant(c0 - g * psm).plus(ps, g));
+                }
+                reward.add_term(e_se, -SLACK_PRESSURE);
+                m.le(
+                    r,
+                    Affine::term(t_sr, 1.0)
+                        .plus(u_sr, -1.0 / (um * LN2))
+                        .plus(e_se, -1.0)
+                        .plus_const(-um.log2() + 1.0 / LN2),
+                );
+            } else {
+                m.le(r, 0.0);
+                reward.add_term(ps, -SLACK_PRESSURE);
+            }
+            received = Affine::term(r, l);
         }
-        reward.add_term(sv, (1.0 - l) / nf);
-        reward.add_term(w, -(1.0 - l) / nf - SLACK_PRESSURE);
-        reward.add_term(u_rd, -SLACK_PRESSURE);
-        reward.add_term(u_sr, -SLACK_PRESSURE);
-        // S -> UAV, received secure bits: lower bound as for UAV -> D, minus the tangent of
-        // the (concave) S -> E rate at p_m (eq. se_ub), worst eavesdropper.
-        let um = (qm - ws).norm_squared() + h2;
-        let t_sr = m.var();
-        m.le_ln(
-            t_sr * LN2,
-            Affine::term(u_sr, 1.0).plus(ps[i], ctx.g_source),
-        );
-        let e_se = m.var();
-        for k in 0..ctx.k() {
-            let h = ctx.h_se[k];
-            let c0 = (h * psm).ln_1p() / LN2;
-            let g = h / ((1.0 + h * psm) * LN2);
-            m.ge(e_se, Affine::constant(c0 - g * psm).plus(ps[i], g));
-        }
-        reward.add_term(e_se, -SLACK_PRESSURE);
-        // Received bits are clipped at zero where lambda = 0 so the pattern stays.
-        let gain0 = (ctx.g_source * psm / um).ln_1p() / LN2
-            - (0..ctx.k())
-                .map(|k| (ctx.h_se[k] * psm).ln_1p() / LN2)
-                .fold(0.0, f64::max);
-        let clip = !rcv || gain0 <= 0.0;
-        let recv_off = if clip { LOOSE } else { 0.0 };
-        let r = m.var();
-        m.le(
-            r,
-            Affine::term(t_sr, 1.0)
-                .plus(u_sr, -1.0 / (um * LN2))
-                .plus(e_se, -1.0)
-                .plus_const(-um.log2() + 1.0 / LN2 + recv_off),
-        );
-        m.le(r, if clip { 0.0 } else { LOOSE });
-        reward.add_term(r, SLACK_PRESSURE);
-        let forwarded = Affine::term(sv, 1.0 - l);
+        s_vars.push(sv_out);
+        ps_vars.push(ps_out);
+        pr_vars.push(pr_out);
         m.le(forwarded.clone(), prev.clone());
         let b = m.var();
-        m.eq(Affine::from(b) - (prev + Affine::term(r, l) - forwarded));
+        m.eq(Affine::from(b) - (prev + received - forwarded));
         prev = b.into();
     }
     m.le(sum_s, nf);
@@ -166,14 +182,17 @@ pub fn step(
     let sol = solver.solve(&m)?;
     Ok(JointStep {
         traj: kin.read(&sol, ctx),
-        ps_w: ps
+        ps_w: ps_vars
             .iter()
-            .map(|&v| sol.value(v).clamp(0.0, cap_s) * u.source_w)
+            .map(|v| v.map_or(0.0, |v| sol.value(v).clamp(0.0, cap_s) * u.source_w))
             .collect(),
-        pr_w: pr
+        pr_w: pr_vars
             .iter()
-            .map(|&v| sol.value(v).clamp(0.0, cap_r) * u.relay_w)
+            .map(|v| v.map_or(0.0, |v| sol.value(v).clamp(0.0, cap_r) * u.relay_w))
             .collect(),
-        rd_floor: s_vars.iter().map(|&v| sol.value(v).max(0.0)).collect(),
+        rd_floor: s_vars
+            .iter()
+            .map(|v| v.map_or(0.0, |v| sol.value(v).max(0.0)))
+            .collect(),
     })
 }

@@ -49,8 +49,6 @@ impl<'a> PowerInput<'a> {
 }
 
 const LN2: f64 = std::f64::consts::LN_2;
-/// A bound that never binds, for constraints switched off by the data (same pattern).
-const LOOSE: f64 = 1e3;
 
 /// One SCA step of (P1.2.2); returns the new scaled (ps, pr) and the surrogate objective.
 pub fn step(
@@ -60,91 +58,90 @@ pub fn step(
 ) -> Result<(Vec<f64>, Vec<f64>, f64), ConicError> {
     let n = ctx.n();
     let k_eve = ctx.k();
+    let nf = n as f64;
     let mut m = Model::new();
-    let ps = m.vars(n);
-    let pr = m.vars(n);
-    let r_rd = m.vars(n);
-    let t_sr = m.vars(n);
-    let e_re = m.vars(n);
-    let e_se = m.vars(n);
-    let buffer = m.vars(n);
     let (cap_s, cap_r) = (ctx.source_cap(), ctx.relay_cap());
     let mut reward = Affine::zero();
     let mut sum_s = Affine::zero();
     let mut sum_r = Affine::zero();
     let mut prev = Affine::constant(ctx.buffer0);
+    let mut ps = Vec::with_capacity(n);
+    let mut pr = Vec::with_capacity(n);
     for i in 0..n {
         let l = inp.lambda[i];
-        // Pin the power of a link the schedule does not use: it would have no objective
-        // pressure (NOTES, Clarabel pitfalls) and only waste budget.
-        let cs = if l > 0.0 { cap_s } else { 0.0 };
-        let cr = if l < 1.0 { cap_r } else { 0.0 };
-        m.nonneg(ps[i]);
-        m.le(ps[i], cs);
-        m.nonneg(pr[i]);
-        m.le(pr[i], cr);
-        sum_s.add_term(ps[i], 1.0);
-        sum_r.add_term(pr[i], 1.0);
-        // r_rd <= log2(1 + h_rd p_r) (eq. slack_r_c): (r ln2, 1, 1 + h p) in K_exp.
-        m.nonneg(r_rd[i]);
-        m.le_ln(
-            r_rd[i] * LN2,
-            Affine::constant(1.0).plus(pr[i], inp.h_rd[i]),
-        );
-        m.nonneg(t_sr[i]);
-        m.le_ln(
-            t_sr[i] * LN2,
-            Affine::constant(1.0).plus(ps[i], inp.h_sr[i]),
-        );
-        // Worst eavesdropper: e >= linearised log2(1 + h p) for every k (eqs. re_ub, se_ub).
-        for k in 0..k_eve {
-            let (h, p0) = (inp.h_re[i][k], inp.pr[i]);
-            let c0 = (h * p0).ln_1p() / LN2;
-            let g = h / ((1.0 + h * p0) * LN2);
-            m.ge(e_re[i], Affine::constant(c0 - g * p0).plus(pr[i], g));
-            let (h, p0) = (ctx.h_se[k], inp.ps[i]);
-            let c0 = (h * p0).ln_1p() / LN2;
-            let g = h / ((1.0 + h * p0) * LN2);
-            m.ge(e_se[i], Affine::constant(c0 - g * p0).plus(ps[i], g));
+        // Only the links the schedule uses enter the problem: an idle link's power would
+        // have no objective pressure and leave its cones without interior.
+        let mut forwarded = Affine::zero();
+        let mut received = Affine::zero();
+        let (mut ps_i, mut pr_i) = (None, None);
+        if l < 1.0 {
+            let (p, r_rd, e_re) = (m.var(), m.var(), m.var());
+            pr_i = Some(p);
+            m.nonneg(p);
+            m.le(p, cap_r);
+            sum_r.add_term(p, 1.0);
+            // r_rd <= log2(1 + h_rd p_r) (eq. slack_r_c): (r ln2, 1, 1 + h p) in K_exp.
+            m.nonneg(r_rd);
+            m.le_ln(r_rd * LN2, Affine::constant(1.0).plus(p, inp.h_rd[i]));
+            // Worst eavesdropper: e >= linearised log2(1 + h p) for every k (eq. re_ub).
+            for k in 0..k_eve {
+                let (h, p0) = (inp.h_re[i][k], inp.pr[i]);
+                let c0 = (h * p0).ln_1p() / LN2;
+                let g = h / ((1.0 + h * p0) * LN2);
+                m.ge(e_re, Affine::constant(c0 - g * p0).plus(p, g));
+            }
+            reward.add_term(r_rd, (1.0 - l) / nf);
+            reward.add_term(e_re, -(1.0 - l) / nf);
+            // Causality (eq. casual_c_r_p), banded.
+            forwarded = Affine::term(r_rd, 1.0 - l);
         }
-        reward.add_term(r_rd[i], (1.0 - l) / n as f64);
-        reward.add_term(e_re[i], -(1.0 - l) / n as f64);
-        // Tiny pressure on e_se so it stays tight where lambda = 0.
-        reward.add_term(e_se[i], -1e-9);
-        // Causality (eq. casual_c_r_p), banded.
-        let forwarded = Affine::term(r_rd[i], 1.0 - l);
-        m.le(forwarded.clone(), prev.clone());
-        // Secure bits received, [r_SR - r_SE]^+: where the bound is not positive at the
-        // current point the slot counts as receiving nothing (r <= 0), keeping the chain
-        // feasible (an eavesdropper next to the source).
-        let gain0 = (inp.h_sr[i] * inp.ps[i]).ln_1p() / LN2
-            - (0..k_eve)
-                .map(|k| (ctx.h_se[k] * inp.ps[i]).ln_1p() / LN2)
-                .fold(0.0, f64::max);
-        let clip = gain0 <= 0.0;
-        let r = m.var();
-        m.le(
-            r,
-            Affine::sum([(t_sr[i], 1.0), (e_se[i], -1.0)]).plus_const(if clip {
-                LOOSE
+        if l > 0.0 {
+            let p = m.var();
+            ps_i = Some(p);
+            m.nonneg(p);
+            m.le(p, cap_s);
+            sum_s.add_term(p, 1.0);
+            // Secure bits received, [r_SR - r_SE]^+: where the bound is not positive at the
+            // current point the slot receives nothing, keeping the chain feasible (an
+            // eavesdropper next to the source).
+            let gain0 = (inp.h_sr[i] * inp.ps[i]).ln_1p() / LN2
+                - (0..k_eve)
+                    .map(|k| (ctx.h_se[k] * inp.ps[i]).ln_1p() / LN2)
+                    .fold(0.0, f64::max);
+            if gain0 > 0.0 {
+                let (t_sr, e_se, r) = (m.var(), m.var(), m.var());
+                m.nonneg(t_sr);
+                m.le_ln(t_sr * LN2, Affine::constant(1.0).plus(p, inp.h_sr[i]));
+                for k in 0..k_eve {
+                    let (h, p0) = (ctx.h_se[k], inp.ps[i]);
+                    let c0 = (h * p0).ln_1p() / LN2;
+                    let g = h / ((1.0 + h * p0) * LN2);
+                    m.ge(e_se, Affine::constant(c0 - g * p0).plus(p, g));
+                }
+                m.le(r, Affine::sum([(t_sr, 1.0), (e_se, -1.0)]));
+                reward.add_term(r, 1e-9);
+                reward.add_term(e_se, -1e-9);
+                received = Affine::term(r, l);
             } else {
-                0.0
-            }),
-        );
-        m.le(r, if clip { 0.0 } else { LOOSE });
-        reward.add_term(r, 1e-9);
-        let received = Affine::term(r, l);
-        let next = prev + received - forwarded;
-        m.eq(Affine::from(buffer[i]) - next);
-        prev = buffer[i].into();
+                reward.add_term(p, -1e-9);
+            }
+        }
+        ps.push(ps_i);
+        pr.push(pr_i);
+        m.le(forwarded.clone(), prev.clone());
+        let b = m.var();
+        m.eq(Affine::from(b) - (prev + received - forwarded));
+        prev = b.into();
     }
     // Average budgets (eqs. s_power, r_power), in units of the budget.
-    m.le(sum_s, n as f64);
-    m.le(sum_r, n as f64);
+    m.le(sum_s, nf);
+    m.le(sum_r, nf);
     m.maximize(reward);
     let sol = solver.solve(&m)?;
-    let read = |v: &[crate::conic::Var], cap: f64| -> Vec<f64> {
-        v.iter().map(|&x| sol.value(x).clamp(0.0, cap)).collect()
+    let read = |v: &[Option<crate::conic::Var>], cap: f64| -> Vec<f64> {
+        v.iter()
+            .map(|x| x.map_or(0.0, |x| sol.value(x).clamp(0.0, cap)))
+            .collect()
     };
     Ok((read(&ps, cap_s), read(&pr, cap_r), sol.objective))
 }

@@ -16,7 +16,7 @@ const SLACK_PRESSURE: f64 = 1e-7;
 /// Smallest scaled SNR constant in the eavesdropper cone (ln c must be finite).
 const MIN_SNR: f64 = 1e-9;
 /// A bound that never binds, for constraints switched off by the data (same pattern).
-const LOOSE: f64 = 1e3;
+const LOOSE: f64 = 100.0;
 
 /// The result of one trajectory step.
 #[derive(Debug, Clone)]
