@@ -6,6 +6,7 @@
 
 pub mod cli;
 pub mod conic;
+pub mod engine;
 pub mod model;
 pub mod output;
 pub mod params;

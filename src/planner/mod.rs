@@ -93,7 +93,7 @@ pub enum PlanError {
 }
 
 /// A finished plan with its figures.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct PlanOutcome {
     pub design: Design,
     pub plan: Plan,
@@ -117,8 +117,39 @@ pub fn plan_mission(
     mission: &Mission,
     design: Design,
 ) -> Result<PlanOutcome, PlanError> {
+    plan_mission_warm(s, mission, design, None)
+}
+
+/// As [`plan_mission`], starting Algorithm 1 from `warm` (e.g. the rest of the plan being
+/// flown) when it fits the mission and passes validation; otherwise from the usual starts.
+pub fn plan_mission_warm(
+    s: &Scenario,
+    mission: &Mission,
+    design: Design,
+    warm: Option<&Plan>,
+) -> Result<PlanOutcome, PlanError> {
     let ctx = Context::new(s, mission.clone());
-    let starts = starts(&ctx, design)?;
+    let warm_start = warm.filter(|p| {
+        design == Design::Proposed
+            && p.slots() == mission.slots
+            && validate_with(s, p, mission.final_velocity_mps).is_empty()
+    });
+    let starts = match warm_start {
+        Some(p) => vec![(
+            "warm (current plan)".to_string(),
+            Iterate {
+                traj: Trajectory {
+                    q: p.position_m.clone(),
+                    v: p.velocity_mps.clone(),
+                    a: p.acceleration_mps2.clone(),
+                },
+                ps_w: p.source_power_w.clone(),
+                pr_w: p.relay_power_w.clone(),
+                lambda: p.receive_fraction.clone(),
+            },
+        )],
+        None => starts(&ctx, design)?,
+    };
     let blocks = match design {
         Design::Proposed => Blocks {
             schedule: true,

@@ -1,0 +1,684 @@
+//! The replanning engine: a pure, deterministic state machine from inputs to outputs.
+//!
+//! It never runs the solver itself: it emits [`Output::SolveRequested`] and later accepts
+//! [`Input::SolveFinished`]; the door (ROS node, bag replay) decides where the solve runs.
+//! Time is the mission clock in seconds (ROS time), passed with every input.
+//!
+//! - The first plan is requested at [`Engine::start`]; slot 1 starts when it is ready, so
+//!   every slot flown is a planned one.
+//! - Moved inputs (a ground node or eavesdropper by more than `replan_threshold_m`), a
+//!   planning-parameter change or the replan service ask for a replan from the end of the
+//!   current slot over the remaining slots, to the same final point and final velocity,
+//!   carrying the relay buffer. At most one solve is in flight; later inputs coalesce into
+//!   one pending request; requests are at least `min_replan_interval_s` apart.
+//! - A finished replan takes over at the next slot boundary if it starts there; a late,
+//!   failed or invalid one is dropped and the current plan kept.
+//! - After the last slot the mission is complete and no setpoint is sent; the replan service
+//!   then starts a new mission of `horizon_s` from where the UAV is.
+
+use nalgebra::Vector2;
+
+use crate::model::validate::validate_with;
+use crate::model::{evaluate, Evaluation, Plan, Scenario};
+use crate::planner::{plan_mission_warm, Design, Mission, PlanOutcome};
+
+/// Replanning settings (node parameters beside the scenario's).
+#[derive(Debug, Clone, PartialEq)]
+pub struct EngineConfig {
+    /// Smallest move of a ground node or eavesdropper that triggers a replan, m.
+    pub replan_threshold_m: f64,
+    /// Shortest time between two replan requests, s.
+    pub min_replan_interval_s: f64,
+}
+
+impl Default for EngineConfig {
+    fn default() -> Self {
+        EngineConfig {
+            replan_threshold_m: 10.0,
+            min_replan_interval_s: 5.0,
+        }
+    }
+}
+
+/// Largest coordinate accepted from an input, m (anything larger is a unit or frame error).
+pub const MAX_COORDINATE_M: f64 = 1.0e6;
+
+/// What the engine is told.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Input {
+    /// Source position, m.
+    Source(Vector2<f64>),
+    /// Destination position, m.
+    Destination(Vector2<f64>),
+    /// Eavesdropper positions, m (one or more).
+    Eavesdroppers(Vec<Vector2<f64>>),
+    /// UAV odometry: position, m, and velocity, m/s.
+    Odometry {
+        position: Vector2<f64>,
+        velocity: Vector2<f64>,
+    },
+    /// A validated new scenario after the parameter `name` was set.
+    ParameterSet {
+        name: String,
+        scenario: Box<Scenario>,
+    },
+    /// The replan service was called.
+    ReplanRequested,
+    /// Time passes (the door ticks at least once per slot).
+    Tick,
+    /// A requested solve ended.
+    SolveFinished {
+        id: u64,
+        result: Result<Box<PlanOutcome>, String>,
+        solve_time_s: f64,
+    },
+}
+
+/// Everything a solve needs; [`solve`] runs it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SolveRequest {
+    pub id: u64,
+    pub scenario: Scenario,
+    pub mission: Mission,
+    pub warm: Option<Plan>,
+    /// Mission slot index of the plan's slot 1.
+    pub first_slot: u32,
+    pub trigger: String,
+}
+
+/// Runs a request (blocking; deterministic).
+pub fn solve(req: &SolveRequest) -> Result<Box<PlanOutcome>, String> {
+    plan_mission_warm(
+        &req.scenario,
+        &req.mission,
+        Design::Proposed,
+        req.warm.as_ref(),
+    )
+    .map(Box::new)
+    .map_err(|e| e.to_string())
+}
+
+/// A plan being flown: slots `first_slot..first_slot + plan.slots()` of the mission.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ActivePlan {
+    pub plan_id: u32,
+    pub first_slot: u32,
+    pub plan: Plan,
+    pub evaluation: Evaluation,
+    pub scenario: Scenario,
+    pub iterations: u32,
+    pub solve_time_s: f64,
+    pub trigger: String,
+    pub status: String,
+}
+
+/// One slot's setpoint.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Setpoint {
+    pub plan_id: u32,
+    /// Mission slot index (1-based).
+    pub slot: u32,
+    /// Start of the slot, mission clock, s.
+    pub stamp_s: f64,
+    pub position_m: Vector2<f64>,
+    pub altitude_m: f64,
+    pub velocity_mps: Vector2<f64>,
+    pub acceleration_mps2: Vector2<f64>,
+    pub source_power_w: f64,
+    pub relay_power_w: f64,
+    pub receive_fraction: f64,
+}
+
+/// Severity of a log line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Level {
+    Info,
+    Warn,
+    Error,
+}
+
+/// Health figures for `/diagnostics`.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Diagnostics {
+    pub solver_status: String,
+    pub last_solve_time_s: f64,
+    pub see_bits_per_joule: f64,
+    pub inputs_rejected: u64,
+    pub plans_published: u32,
+    pub mission_complete: bool,
+}
+
+/// What the engine asks the door to do.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Output {
+    /// Publish this plan (with the mission start, s).
+    Plan {
+        plan: Box<ActivePlan>,
+        mission_start_s: f64,
+    },
+    /// Publish this setpoint.
+    Setpoint(Setpoint),
+    /// Run this solve and report back with [`Input::SolveFinished`].
+    SolveRequested(Box<SolveRequest>),
+    /// The last slot has ended.
+    MissionComplete,
+    /// Log a line.
+    Log(Level, String),
+    /// Publish diagnostics.
+    Diagnostics(Diagnostics),
+}
+
+/// The replanning state machine.
+#[derive(Debug, Clone)]
+pub struct Engine {
+    config: EngineConfig,
+    /// Scenario to plan with next (latest parameters and positions).
+    wanted: Scenario,
+    mission_start_s: Option<f64>,
+    mission_slots: u32,
+    current: Option<ActivePlan>,
+    staged: Option<ActivePlan>,
+    in_flight: Option<Box<SolveRequest>>,
+    pending_trigger: Option<String>,
+    last_request_s: f64,
+    last_setpoint_slot: u32,
+    odometry: Option<(Vector2<f64>, Vector2<f64>)>,
+    next_id: u64,
+    next_plan_id: u32,
+    complete: bool,
+    diag: Diagnostics,
+    /// Final velocity of the mission (v[N] of its first plan), for replans.
+    final_velocity: Option<Vector2<f64>>,
+}
+
+impl Engine {
+    /// A new engine for `scenario` (already validated).
+    pub fn new(scenario: Scenario, config: EngineConfig) -> Self {
+        Engine {
+            config,
+            mission_slots: scenario.slots() as u32,
+            wanted: scenario,
+            mission_start_s: None,
+            current: None,
+            staged: None,
+            in_flight: None,
+            pending_trigger: None,
+            last_request_s: f64::NEG_INFINITY,
+            last_setpoint_slot: 0,
+            odometry: None,
+            next_id: 1,
+            next_plan_id: 1,
+            complete: false,
+            diag: Diagnostics {
+                solver_status: "starting".into(),
+                ..Diagnostics::default()
+            },
+            final_velocity: None,
+        }
+    }
+
+    /// The plan being flown.
+    pub fn current(&self) -> Option<&ActivePlan> {
+        self.current.as_ref()
+    }
+
+    /// The scenario the next plan will use.
+    pub fn scenario(&self) -> &Scenario {
+        &self.wanted
+    }
+
+    /// Replanning settings.
+    pub fn config(&self) -> &EngineConfig {
+        &self.config
+    }
+
+    /// Replaces the replanning settings.
+    pub fn set_config(&mut self, config: EngineConfig) {
+        self.config = config;
+    }
+
+    /// Mission start, s, once the first plan is ready.
+    pub fn mission_start_s(&self) -> Option<f64> {
+        self.mission_start_s
+    }
+
+    /// Whether the mission's last slot has ended.
+    pub fn is_complete(&self) -> bool {
+        self.complete
+    }
+
+    /// Health figures.
+    pub fn diagnostics(&self) -> &Diagnostics {
+        &self.diag
+    }
+
+    /// Requests the start-up plan.
+    pub fn start(&mut self, now_s: f64) -> Vec<Output> {
+        let mission = Mission::from_scenario(&self.wanted);
+        let req = self.request(
+            now_s,
+            self.wanted.clone(),
+            mission,
+            None,
+            1,
+            "startup".into(),
+        );
+        vec![Output::SolveRequested(req)]
+    }
+
+    /// Current mission slot (1-based) at `now_s`, if the mission has started.
+    pub fn slot_at(&self, now_s: f64) -> Option<u32> {
+        let start = self.mission_start_s?;
+        let dt = self.wanted.slot_s;
+        Some(((now_s - start) / dt).floor().max(0.0) as u32 + 1)
+    }
+
+    /// Handles one input at mission-clock time `now_s`.
+    pub fn handle(&mut self, now_s: f64, input: Input) -> Vec<Output> {
+        let mut out = Vec::new();
+        match input {
+            Input::Source(p) => self.position_input(now_s, "source", vec![p], &mut out),
+            Input::Destination(p) => self.position_input(now_s, "destination", vec![p], &mut out),
+            Input::Eavesdroppers(ps) => self.position_input(now_s, "eavesdroppers", ps, &mut out),
+            Input::Odometry { position, velocity } => {
+                if finite(&position) && finite(&velocity) && position.amax() < MAX_COORDINATE_M {
+                    self.odometry = Some((position, velocity));
+                } else {
+                    self.reject(format!("odometry rejected: non-finite or out of range ({position:?}, {velocity:?})"), &mut out);
+                }
+            }
+            Input::ParameterSet { name, scenario } => {
+                self.wanted = *scenario;
+                self.want_replan(format!("parameter {name}"));
+            }
+            Input::ReplanRequested => {
+                if self.complete {
+                    self.new_mission(now_s, &mut out);
+                } else {
+                    self.want_replan("service".into());
+                }
+            }
+            Input::Tick => {}
+            Input::SolveFinished {
+                id,
+                result,
+                solve_time_s,
+            } => self.solve_finished(now_s, id, result, solve_time_s, &mut out),
+        }
+        self.tick(now_s, &mut out);
+        self.maybe_request(now_s, &mut out);
+        out
+    }
+
+    fn reject(&mut self, msg: String, out: &mut Vec<Output>) {
+        self.diag.inputs_rejected += 1;
+        out.push(Output::Log(Level::Warn, msg));
+    }
+
+    fn want_replan(&mut self, trigger: String) {
+        self.pending_trigger = Some(match self.pending_trigger.take() {
+            Some(t) if t != trigger => format!("{t}; {trigger}"),
+            _ => trigger,
+        });
+    }
+
+    fn position_input(
+        &mut self,
+        _now_s: f64,
+        what: &str,
+        ps: Vec<Vector2<f64>>,
+        out: &mut Vec<Output>,
+    ) {
+        if ps.is_empty()
+            || ps
+                .iter()
+                .any(|p| !finite(p) || p.amax() >= MAX_COORDINATE_M)
+        {
+            self.reject(format!("{what} rejected: {} position(s), non-finite, empty or beyond {MAX_COORDINATE_M} m", ps.len()), out);
+            return;
+        }
+        // Compare with what the plan in force (or in flight) was made for.
+        let basis = self
+            .in_flight
+            .as_ref()
+            .map(|r| &r.scenario)
+            .or(self.current.as_ref().map(|c| &c.scenario))
+            .unwrap_or(&self.wanted);
+        let old: Vec<Vector2<f64>> = match what {
+            "source" => vec![basis.source_xy_m],
+            "destination" => vec![basis.destination_xy_m],
+            _ => basis.eavesdroppers_xy_m.clone(),
+        };
+        let moved = if old.len() != ps.len() {
+            f64::INFINITY
+        } else {
+            old.iter()
+                .zip(&ps)
+                .map(|(a, b)| (a - b).norm())
+                .fold(0.0, f64::max)
+        };
+        match what {
+            "source" => self.wanted.source_xy_m = ps[0],
+            "destination" => self.wanted.destination_xy_m = ps[0],
+            _ => self.wanted.eavesdroppers_xy_m = ps.clone(),
+        }
+        if moved > self.config.replan_threshold_m {
+            let trigger = if moved.is_finite() {
+                format!("{what} moved {moved:.1} m")
+            } else {
+                format!("{what}: {} -> {} positions", old.len(), ps.len())
+            };
+            self.want_replan(trigger);
+        }
+    }
+
+    fn request(
+        &mut self,
+        now_s: f64,
+        scenario: Scenario,
+        mission: Mission,
+        warm: Option<Plan>,
+        first_slot: u32,
+        trigger: String,
+    ) -> Box<SolveRequest> {
+        let req = Box::new(SolveRequest {
+            id: self.next_id,
+            scenario,
+            mission,
+            warm,
+            first_slot,
+            trigger,
+        });
+        self.next_id += 1;
+        self.last_request_s = now_s;
+        self.in_flight = Some(req.clone());
+        req
+    }
+
+    /// The state at the end of mission slot `k` under the current plan (k >= first - 1).
+    fn state_after(&self, k: u32) -> Option<(Vector2<f64>, Vector2<f64>, f64)> {
+        let cur = self.current.as_ref()?;
+        let i = k.checked_sub(cur.first_slot - 1)? as usize;
+        let q = *cur.plan.position_m.get(i)?;
+        let v = *cur.plan.velocity_mps.get(i)?;
+        let buffer = if i == 0 {
+            cur.plan.initial_buffer_bits
+        } else {
+            cur.evaluation.slots.get(i - 1)?.buffer_bits
+        };
+        Some((q, v, buffer))
+    }
+
+    fn maybe_request(&mut self, now_s: f64, out: &mut Vec<Output>) {
+        if self.in_flight.is_some() || self.pending_trigger.is_none() || self.complete {
+            return;
+        }
+        if now_s - self.last_request_s < self.config.min_replan_interval_s {
+            return;
+        }
+        let (Some(cur_slot), Some(_)) = (self.slot_at(now_s), self.current.as_ref()) else {
+            return;
+        };
+        // Replan from the end of the current slot over the remaining ones.
+        let k = cur_slot;
+        let remaining = self.mission_slots.saturating_sub(k);
+        if remaining < 2 {
+            self.pending_trigger = None;
+            out.push(Output::Log(
+                Level::Info,
+                "replan skipped: fewer than 2 slots remain".into(),
+            ));
+            return;
+        }
+        let Some((mut q, mut v, buffer)) = self.state_after(k) else {
+            return;
+        };
+        let mut from_plan = true;
+        if let (Some((pos, vel)), Some(start)) = (self.odometry, self.mission_start_s) {
+            // Odometry extrapolated to the slot boundary.
+            let t_end = start + k as f64 * self.wanted.slot_s;
+            q = pos + vel * (t_end - now_s).max(0.0);
+            v = vel;
+            from_plan = false;
+        }
+        let mut s = self.wanted.clone();
+        s.horizon_s = remaining as f64 * s.slot_s;
+        s.start_xy_m = q;
+        let mission = Mission {
+            slots: remaining as usize,
+            start_xy_m: q,
+            start_velocity_mps: Some(v),
+            final_xy_m: s.final_xy_m,
+            final_velocity_mps: self.final_velocity,
+            initial_buffer_bits: buffer,
+        };
+        let warm = if from_plan {
+            self.remainder_after(k)
+        } else {
+            None
+        };
+        let trigger = self.pending_trigger.take().unwrap_or_default();
+        let req = self.request(now_s, s, mission, warm, k + 1, trigger);
+        out.push(Output::Log(
+            Level::Info,
+            format!(
+                "replanning slots {}..{} ({})",
+                k + 1,
+                self.mission_slots,
+                req.trigger
+            ),
+        ));
+        out.push(Output::SolveRequested(req));
+    }
+
+    /// The current plan's slots after mission slot `k`, as a plan of its own.
+    fn remainder_after(&self, k: u32) -> Option<Plan> {
+        let cur = self.current.as_ref()?;
+        let i = k.checked_sub(cur.first_slot - 1)? as usize;
+        let p = &cur.plan;
+        if i >= p.slots() {
+            return None;
+        }
+        let (_, _, buffer) = self.state_after(k)?;
+        Some(Plan {
+            position_m: p.position_m[i..].to_vec(),
+            velocity_mps: p.velocity_mps[i..].to_vec(),
+            acceleration_mps2: p.acceleration_mps2[i..].to_vec(),
+            source_power_w: p.source_power_w[i..].to_vec(),
+            relay_power_w: p.relay_power_w[i..].to_vec(),
+            receive_fraction: p.receive_fraction[i..].to_vec(),
+            initial_buffer_bits: buffer,
+        })
+    }
+
+    fn new_mission(&mut self, now_s: f64, out: &mut Vec<Output>) {
+        if self.in_flight.is_some() {
+            out.push(Output::Log(
+                Level::Warn,
+                "new mission refused: a solve is in flight".into(),
+            ));
+            return;
+        }
+        let here = self
+            .odometry
+            .map(|(p, _)| p)
+            .or_else(|| {
+                self.current
+                    .as_ref()
+                    .and_then(|c| c.plan.position_m.last().copied())
+            })
+            .unwrap_or(self.wanted.start_xy_m);
+        let mut s = self.wanted.clone();
+        s.start_xy_m = here;
+        if let Err(e) = crate::params::validate_scenario(&s) {
+            out.push(Output::Log(
+                Level::Error,
+                format!("new mission refused: {e}"),
+            ));
+            return;
+        }
+        self.wanted = s.clone();
+        self.mission_slots = s.slots() as u32;
+        self.mission_start_s = None;
+        self.current = None;
+        self.staged = None;
+        self.complete = false;
+        self.diag.mission_complete = false;
+        self.last_setpoint_slot = 0;
+        self.final_velocity = None;
+        let mission = Mission::from_scenario(&s);
+        let req = self.request(now_s, s, mission, None, 1, "service: new mission".into());
+        out.push(Output::SolveRequested(req));
+    }
+
+    fn solve_finished(
+        &mut self,
+        now_s: f64,
+        id: u64,
+        result: Result<Box<PlanOutcome>, String>,
+        solve_time_s: f64,
+        out: &mut Vec<Output>,
+    ) {
+        let Some(req) = self.in_flight.take_if(|r| r.id == id) else {
+            out.push(Output::Log(
+                Level::Warn,
+                format!("solve {id} finished but is not the one in flight; ignored"),
+            ));
+            return;
+        };
+        self.diag.last_solve_time_s = solve_time_s;
+        let outcome = match result {
+            Ok(o) => o,
+            Err(e) => {
+                self.diag.solver_status = format!("failed: {e}");
+                out.push(Output::Log(
+                    Level::Error,
+                    format!(
+                        "plan for '{}' failed: {e}; keeping the current plan",
+                        req.trigger
+                    ),
+                ));
+                return;
+            }
+        };
+        let violations =
+            validate_with(&req.scenario, &outcome.plan, req.mission.final_velocity_mps);
+        if !violations.is_empty() {
+            self.diag.solver_status = "rejected: plan failed validation".into();
+            let list: Vec<String> = violations.iter().take(5).map(|v| v.to_string()).collect();
+            out.push(Output::Log(
+                Level::Error,
+                format!(
+                    "plan for '{}' failed validation ({}); keeping the current plan",
+                    req.trigger,
+                    list.join("; ")
+                ),
+            ));
+            return;
+        }
+        self.diag.solver_status = "ok".into();
+        let active = ActivePlan {
+            plan_id: self.next_plan_id,
+            first_slot: req.first_slot,
+            evaluation: evaluate(&req.scenario, &outcome.plan),
+            plan: outcome.plan.clone(),
+            scenario: req.scenario.clone(),
+            iterations: outcome.iterations,
+            solve_time_s,
+            trigger: req.trigger.clone(),
+            status: "ok".into(),
+        };
+        self.next_plan_id += 1;
+        if self.mission_start_s.is_none() {
+            // The start-up plan: the mission clock starts now.
+            self.mission_start_s = Some(now_s);
+            self.final_velocity = outcome.plan.velocity_mps.last().copied();
+            self.publish(active, out);
+        } else {
+            self.staged = Some(active);
+        }
+    }
+
+    fn publish(&mut self, active: ActivePlan, out: &mut Vec<Output>) {
+        self.diag.see_bits_per_joule = active.evaluation.see_bits_per_joule;
+        self.diag.plans_published += 1;
+        out.push(Output::Log(
+            Level::Info,
+            format!(
+                "plan {} ({}): slots {}..{}, SEE {:.3} kbit/J, {} iterations, {:.2} s",
+                active.plan_id,
+                active.trigger,
+                active.first_slot,
+                active.first_slot as usize + active.plan.slots() - 1,
+                active.evaluation.see_bits_per_joule / 1e3,
+                active.iterations,
+                active.solve_time_s
+            ),
+        ));
+        out.push(Output::Plan {
+            plan: Box::new(active.clone()),
+            mission_start_s: self.mission_start_s.unwrap_or(0.0),
+        });
+        self.current = Some(active);
+        out.push(Output::Diagnostics(self.diag.clone()));
+    }
+
+    fn tick(&mut self, now_s: f64, out: &mut Vec<Output>) {
+        let Some(k) = self.slot_at(now_s) else { return };
+        if k <= self.last_setpoint_slot || self.complete {
+            return;
+        }
+        if k > self.mission_slots {
+            self.complete = true;
+            self.diag.mission_complete = true;
+            self.pending_trigger = None;
+            out.push(Output::Log(Level::Info, "mission complete".into()));
+            out.push(Output::MissionComplete);
+            out.push(Output::Diagnostics(self.diag.clone()));
+            return;
+        }
+        if let Some(st) = self.staged.take() {
+            if st.first_slot == k {
+                self.publish(st, out);
+            } else if st.first_slot < k {
+                self.diag.solver_status = "replan arrived late".into();
+                out.push(Output::Log(
+                    Level::Warn,
+                    format!(
+                        "plan for '{}' arrived after slot {} began; replanning again",
+                        st.trigger, st.first_slot
+                    ),
+                ));
+                self.want_replan(st.trigger);
+            } else {
+                self.staged = Some(st);
+            }
+        }
+        self.last_setpoint_slot = k;
+        if let Some(sp) = self.setpoint(k) {
+            out.push(Output::Setpoint(sp));
+        }
+    }
+
+    fn setpoint(&self, k: u32) -> Option<Setpoint> {
+        let cur = self.current.as_ref()?;
+        let i = k.checked_sub(cur.first_slot)? as usize; // slot index within the plan
+        let p = &cur.plan;
+        Some(Setpoint {
+            plan_id: cur.plan_id,
+            slot: k,
+            stamp_s: self.mission_start_s? + (k - 1) as f64 * cur.scenario.slot_s,
+            position_m: *p.position_m.get(i + 1)?,
+            altitude_m: cur.scenario.altitude_m,
+            velocity_mps: *p.velocity_mps.get(i + 1)?,
+            acceleration_mps2: *p.acceleration_mps2.get(i)?,
+            source_power_w: *p.source_power_w.get(i)?,
+            relay_power_w: *p.relay_power_w.get(i)?,
+            receive_fraction: *p.receive_fraction.get(i)?,
+        })
+    }
+}
+
+fn finite(v: &Vector2<f64>) -> bool {
+    v.x.is_finite() && v.y.is_finite()
+}
