@@ -41,3 +41,6 @@
     subslots: 100                         # integer >= 1: sub-slots per slot (eta) for rounding the schedule
     multi_start: false                    # try several initial trajectories (1 and 2 laps per circle, straight), keep the best
     joint_step: true                      # after (P1.1) and (P1.2.2), one joint power+trajectory SCA step instead of (P1.3.2) alone
+    replan_threshold_m: 10.0              # m: a ground node or eavesdropper moving farther than this triggers a replan
+    min_replan_interval_s: 5.0            # s: shortest time between two replan requests
+    frame_id: map                         # frame of every published position (header.frame_id)

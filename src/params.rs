@@ -356,6 +356,21 @@ pub const PARAMETERS: &[ParamInfo] = &[
         "",
         "after (P1.1) and (P1.2.2), one joint power-trajectory SCA step instead of (P1.3.2)",
     ),
+    info(
+        "replan_threshold_m",
+        "m",
+        "node: a ground node or eavesdropper moving farther than this triggers a replan",
+    ),
+    info(
+        "min_replan_interval_s",
+        "s",
+        "node: shortest time between two replan requests",
+    ),
+    info(
+        "frame_id",
+        "",
+        "node: frame of every published position (header.frame_id)",
+    ),
 ];
 
 fn xy(p: &Vector2<f64>) -> ParamValue {
@@ -403,6 +418,9 @@ pub fn get_parameter(s: &Scenario, name: &str) -> Option<ParamValue> {
         "relay_power_peak_dbm" => peak(s.relay_power_peak_dbm),
         "multi_start" => Bool(s.multi_start),
         "joint_step" => Bool(s.joint_step),
+        "replan_threshold_m" => Double(s.replan_threshold_m),
+        "min_replan_interval_s" => Double(s.min_replan_interval_s),
+        "frame_id" => ParamValue::String(s.frame_id.clone()),
         _ => return None,
     })
 }
@@ -540,6 +558,12 @@ fn assign(s: &mut Scenario, name: &str, v: &ParamValue) -> Result<(), ParamsErro
         "relay_power_peak_dbm" => s.relay_power_peak_dbm = to_peak(name, v)?,
         "multi_start" => s.multi_start = to_bool(name, v)?,
         "joint_step" => s.joint_step = to_bool(name, v)?,
+        "replan_threshold_m" => s.replan_threshold_m = to_double(name, v)?,
+        "min_replan_interval_s" => s.min_replan_interval_s = to_double(name, v)?,
+        "frame_id" => match v {
+            ParamValue::String(text) => s.frame_id = text.clone(),
+            other => return Err(wrong_type(name, "string", other)),
+        },
         // Every ROS 2 node has it; the planner has no clock, so only the type is checked.
         USE_SIM_TIME => {
             to_bool(name, v)?;
@@ -697,6 +721,22 @@ pub fn validate_scenario(s: &Scenario) -> Result<(), ParamsError> {
         ));
     }
     positive("tolerance", s.tolerance)?;
+    for (name, x) in [
+        ("replan_threshold_m", s.replan_threshold_m),
+        ("min_replan_interval_s", s.min_replan_interval_s),
+    ] {
+        finite(name, x)?;
+        if x < 0.0 {
+            return Err(invalid(name, ParamValue::Double(x), "must not be negative"));
+        }
+    }
+    if s.frame_id.trim().is_empty() {
+        return Err(invalid(
+            "frame_id",
+            ParamValue::String(s.frame_id.clone()),
+            "must not be empty",
+        ));
+    }
     at_least_one("max_iterations", s.max_iterations)?;
     at_least_one("subslots", s.subslots)?;
     // Peak below average is allowed: the average budget then simply never binds. A stored

@@ -33,12 +33,22 @@ pub struct EngineConfig {
 
 impl Default for EngineConfig {
     fn default() -> Self {
+        EngineConfig::from_scenario(&Scenario::paper())
+    }
+}
+
+impl EngineConfig {
+    /// The replanning parameters of a scenario.
+    pub fn from_scenario(s: &Scenario) -> Self {
         EngineConfig {
-            replan_threshold_m: 10.0,
-            min_replan_interval_s: 5.0,
+            replan_threshold_m: s.replan_threshold_m,
+            min_replan_interval_s: s.min_replan_interval_s,
         }
     }
 }
+
+/// Parameters that change how the node replans or publishes, not what it plans.
+pub const NODE_PARAMETERS: [&str; 3] = ["replan_threshold_m", "min_replan_interval_s", "frame_id"];
 
 /// Largest coordinate accepted from an input, m (anything larger is a unit or frame error).
 pub const MAX_COORDINATE_M: f64 = 1.0e6;
@@ -288,8 +298,11 @@ impl Engine {
                 }
             }
             Input::ParameterSet { name, scenario } => {
+                self.config = EngineConfig::from_scenario(&scenario);
                 self.wanted = *scenario;
-                self.want_replan(format!("parameter {name}"));
+                if !NODE_PARAMETERS.contains(&name.as_str()) && name != "use_sim_time" {
+                    self.want_replan(format!("parameter {name}"));
+                }
             }
             Input::ReplanRequested => {
                 if self.complete {

@@ -69,6 +69,12 @@ pub struct Scenario {
     /// After (P1.1) and (P1.2.2), move powers and trajectory together in one SCA step
     /// instead of the paper's (P1.3.2) alone (same optimum, far fewer iterations).
     pub joint_step: bool,
+    /// Node: smallest move of a ground node or eavesdropper that triggers a replan, m.
+    pub replan_threshold_m: f64,
+    /// Node: shortest time between two replans, s.
+    pub min_replan_interval_s: f64,
+    /// Node: frame of every published position (header.frame_id).
+    pub frame_id: String,
 }
 
 /// dBm to W.
@@ -112,6 +118,9 @@ impl Scenario {
             relay_power_peak_dbm: None,
             multi_start: false,
             joint_step: true,
+            replan_threshold_m: 10.0,
+            min_replan_interval_s: 5.0,
+            frame_id: "map".to_string(),
         }
     }
 

@@ -1,0 +1,30 @@
+# A relay plan: trajectory, powers and receive/forward schedule for the remaining slots.
+
+# stamp: when the plan was published; frame_id: the planning frame.
+std_msgs/Header header
+# Increases with every plan published by the node.
+uint32 plan_id
+# Start of slot 1 of the mission.
+builtin_interfaces/Time mission_start
+# Slot length, s.
+float64 slot_s
+# Mission slot index of slots[0] (1-based).
+uint32 first_slot
+# One setpoint per remaining slot.
+SlotSetpoint[] slots
+# Secrecy energy efficiency of the planned slots, bit/J.
+float64 see_bits_per_joule
+# Secrecy bits the planned slots deliver, bit.
+float64 secrecy_bits
+# Propulsion energy of the planned slots, J.
+float64 energy_j
+# Secure bits held by the relay before first_slot, bit.
+float64 buffered_bits_at_start
+# Outer iterations of Algorithm 1.
+uint32 iterations
+# Wall time of the solve, s.
+float64 solve_time_s
+# Why this plan was made, e.g. "startup", "eavesdroppers moved 212.4 m", "parameter v_max_mps", "service".
+string trigger
+# "ok", or why the plan is kept (e.g. "replan failed: ...; keeping plan 3").
+string status
