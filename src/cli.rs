@@ -30,15 +30,18 @@ pub const PAPER_TABLE: [(f64, f64, f64, f64); 8] = [
 #[command(
     name = "relay_planner",
     version,
-    about = "Secrecy-energy-efficient UAV relay planning (Xiao et al., Algorithm 1)"
+    about = "Secrecy-energy-efficient UAV relay planning (Xiao et al., Algorithm 1)",
+    after_help = "Without a subcommand the ROS 2 node runs. ROS arguments follow --ros-args, e.g.\n  relay_planner --ros-args --params-file config/paper.yaml -p horizon_s:=150.0 -r __ns:=/uav1"
 )]
 struct Cli {
     #[command(subcommand)]
-    command: Command,
+    command: Option<Command>,
 }
 
 #[derive(Debug, Subcommand)]
 enum Command {
+    /// Run the ROS 2 node (the default); ROS arguments follow `--ros-args`.
+    Node,
     /// Plan one mission and print its summary (or JSON).
     Plan(PlanArgs),
     /// Reproduce the paper's table: SEE of the three designs for several horizons.
@@ -145,8 +148,27 @@ pub enum CliError {
 
 /// Runs the command line; errors are printed with their causes.
 pub fn main() -> std::process::ExitCode {
-    let cli = Cli::parse();
-    match run(cli) {
+    let args: Vec<String> = std::env::args().collect();
+    let ros = match crate::ros_args::parse(args.get(1..).unwrap_or_default()) {
+        Ok(r) => r,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return std::process::ExitCode::FAILURE;
+        }
+    };
+    let mut clap_args = vec![args
+        .first()
+        .cloned()
+        .unwrap_or_else(|| "relay_planner".into())];
+    clap_args.extend(ros.user_args.iter().cloned());
+    let cli = Cli::parse_from(clap_args);
+    let result = match cli.command {
+        None | Some(Command::Node) => {
+            crate::ros::run(ros).map_err(|e| CliError::Other(e.to_string()))
+        }
+        Some(command) => run(command),
+    };
+    match result {
         Ok(()) => std::process::ExitCode::SUCCESS,
         Err(e) => {
             let mut msg = format!("error: {e}");
@@ -161,8 +183,9 @@ pub fn main() -> std::process::ExitCode {
     }
 }
 
-fn run(cli: Cli) -> Result<(), CliError> {
-    match cli.command {
+fn run(command: Command) -> Result<(), CliError> {
+    match command {
+        Command::Node => Ok(()),
         Command::Plan(a) => cmd_plan(a),
         Command::Table(a) => cmd_table(a),
         Command::SweepPower(a) => cmd_sweep(a),

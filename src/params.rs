@@ -993,6 +993,16 @@ fn is_this_node(path: &str) -> bool {
 /// validates once at the end so keys may come in any order. Unknown keys are errors;
 /// `use_sim_time` is accepted; sections for other nodes are ignored.
 pub fn parse_scenario(yaml: &str, origin: &str) -> Result<Scenario, ParamsError> {
+    parse_scenario_onto(&Scenario::paper(), yaml, origin)
+}
+
+/// As [`parse_scenario`], with the file's values applied on top of `base` (for several
+/// `--params-file` arguments, later files win).
+pub fn parse_scenario_onto(
+    base: &Scenario,
+    yaml: &str,
+    origin: &str,
+) -> Result<Scenario, ParamsError> {
     let origin = if origin.is_empty() { "<input>" } else { origin };
     let layout = |message: String| ParamsError::Layout {
         origin: origin.to_owned(),
@@ -1027,7 +1037,7 @@ pub fn parse_scenario(yaml: &str, origin: &str) -> Result<Scenario, ParamsError>
         )));
     }
 
-    let mut scenario = Scenario::paper();
+    let mut scenario = base.clone();
     for (_, params) in wildcard.into_iter().chain(node) {
         let mut entries = Vec::new();
         flatten(params, "", &mut entries);
@@ -1123,4 +1133,32 @@ mod tests {
         assert_eq!(suggest("vmax_mps"), Some("v_max_mps"));
         assert_eq!(suggest("completely_different"), None);
     }
+}
+
+/// The `use_sim_time` value a parameter file sets for this node, if any (node section over
+/// `/**`); `None` when absent or unreadable (`parse_scenario` reports errors).
+pub fn use_sim_time_in(yaml: &str) -> Option<bool> {
+    let doc: Value = serde_yaml_ng::from_str(yaml).ok()?;
+    let Value::Mapping(top) = doc else {
+        return None;
+    };
+    let mut sections = Vec::new();
+    collect_sections(&top, "", "<input>", &mut sections).ok()?;
+    let mut found = None;
+    let (wildcard, node): (Vec<_>, Vec<_>) = sections
+        .iter()
+        .filter(|(path, _)| is_wildcard(path) || is_this_node(path))
+        .partition(|(path, _)| is_wildcard(path));
+    for (_, params) in wildcard.into_iter().chain(node) {
+        let mut entries = Vec::new();
+        flatten(params, "", &mut entries);
+        for (name, value) in &entries {
+            if name == USE_SIM_TIME {
+                if let Value::Bool(b) = value {
+                    found = Some(*b);
+                }
+            }
+        }
+    }
+    found
 }

@@ -51,7 +51,7 @@ fn start(engine: &mut Engine) -> Vec<Output> {
         Input::SolveFinished {
             id: req.id,
             result,
-            solve_time_s: 1.0,
+            solve_time_s: 0.5,
         },
     ));
     out
@@ -256,4 +256,42 @@ fn the_same_inputs_give_the_same_outputs() {
         out
     };
     assert_eq!(run(), run());
+}
+
+#[test]
+fn slow_solves_start_replans_further_ahead() {
+    let mut e = Engine::new(
+        short(),
+        EngineConfig {
+            replan_threshold_m: 10.0,
+            min_replan_interval_s: 0.0,
+        },
+    );
+    let mut out = e.start(0.0);
+    let Some(Output::SolveRequested(req)) = out.pop() else {
+        panic!("no start-up request")
+    };
+    let result = relay_planner::engine::solve(&req);
+    // A 3 s start-up solve: replans lead by ceil(1.5 * 3 / 1) = 5 slots.
+    e.handle(
+        0.0,
+        Input::SolveFinished {
+            id: req.id,
+            result,
+            solve_time_s: 3.0,
+        },
+    );
+    let out = e.handle(2.5, Input::Eavesdroppers(vec![Vector2::new(100.0, 100.0)]));
+    let req = out
+        .iter()
+        .find_map(|o| {
+            if let Output::SolveRequested(r) = o {
+                Some(r.clone())
+            } else {
+                None
+            }
+        })
+        .expect("a replan request");
+    assert_eq!(req.first_slot, 3 + 5);
+    assert_eq!(req.mission.slots, 40 - 7);
 }

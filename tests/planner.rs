@@ -78,12 +78,16 @@ fn same_inputs_give_the_same_plan() {
 #[test]
 fn two_eavesdroppers_plan_and_validate() {
     let mut s = short();
-    s.eavesdroppers_xy_m.push(Vector2::new(-200.0, 250.0));
-    let two = assert_valid_and_finite(&s, Design::Proposed);
-    let one = assert_valid_and_finite(&short(), Design::Proposed);
+    s.eavesdroppers_xy_m.push(Vector2::new(450.0, 150.0));
+    assert_valid_and_finite(&s, Design::Proposed);
+    // The worst case over both eavesdroppers: the same plan facing only the first one
+    // delivers at least as many secret bits.
+    let out = plan(&s, Design::Proposed).expect("plans");
+    let facing_two = evaluate(&s, &out.plan).secrecy_bits;
+    let facing_one = evaluate(&short(), &out.plan).secrecy_bits;
     assert!(
-        two <= one * 1.001,
-        "a second eavesdropper cannot help: {two} vs {one}"
+        facing_one > facing_two,
+        "{facing_one} <= {facing_two}: E2 never counted"
     );
 }
 

@@ -199,6 +199,9 @@ pub struct Engine {
     diag: Diagnostics,
     /// Final velocity of the mission (v[N] of its first plan), for replans.
     final_velocity: Option<Vector2<f64>>,
+    /// Slots between a replan request and the slot its plan starts at: enough for the
+    /// solve to finish in time (grown after a late plan, from the last solve time).
+    lead_slots: u32,
 }
 
 impl Engine {
@@ -224,6 +227,7 @@ impl Engine {
                 ..Diagnostics::default()
             },
             final_velocity: None,
+            lead_slots: 1,
         }
     }
 
@@ -298,9 +302,10 @@ impl Engine {
                 }
             }
             Input::ParameterSet { name, scenario } => {
+                let changed = *scenario != self.wanted;
                 self.config = EngineConfig::from_scenario(&scenario);
                 self.wanted = *scenario;
-                if !NODE_PARAMETERS.contains(&name.as_str()) && name != "use_sim_time" {
+                if changed && !NODE_PARAMETERS.contains(&name.as_str()) && name != "use_sim_time" {
                     self.want_replan(format!("parameter {name}"));
                 }
             }
@@ -423,7 +428,12 @@ impl Engine {
     }
 
     fn maybe_request(&mut self, now_s: f64, out: &mut Vec<Output>) {
-        if self.in_flight.is_some() || self.pending_trigger.is_none() || self.complete {
+        // One plan at a time: wait while a solve runs or a finished plan waits for its slot.
+        if self.in_flight.is_some()
+            || self.staged.is_some()
+            || self.pending_trigger.is_none()
+            || self.complete
+        {
             return;
         }
         if now_s - self.last_request_s < self.config.min_replan_interval_s {
@@ -432,8 +442,9 @@ impl Engine {
         let (Some(cur_slot), Some(_)) = (self.slot_at(now_s), self.current.as_ref()) else {
             return;
         };
-        // Replan from the end of the current slot over the remaining ones.
-        let k = cur_slot;
+        // Replan from the end of slot k = current + lead - 1 over the remaining ones: the new
+        // plan starts at slot k + 1, after the solve is expected to end.
+        let k = cur_slot + self.lead_slots - 1;
         let remaining = self.mission_slots.saturating_sub(k);
         if remaining < 2 {
             self.pending_trigger = None;
@@ -447,8 +458,10 @@ impl Engine {
             return;
         };
         let mut from_plan = true;
-        if let (Some((pos, vel)), Some(start)) = (self.odometry, self.mission_start_s) {
-            // Odometry extrapolated to the slot boundary.
+        if let (Some((pos, vel)), Some(start), 1) =
+            (self.odometry, self.mission_start_s, self.lead_slots)
+        {
+            // Odometry extrapolated to the end of the current slot.
             let t_end = start + k as f64 * self.wanted.slot_s;
             q = pos + vel * (t_end - now_s).max(0.0);
             v = vel;
@@ -560,6 +573,9 @@ impl Engine {
             return;
         };
         self.diag.last_solve_time_s = solve_time_s;
+        // Lead for the next replan: the last solve time with a margin, in slots.
+        let dt = self.wanted.slot_s;
+        self.lead_slots = ((1.5 * solve_time_s / dt).ceil() as u32).clamp(1, 1000);
         let outcome = match result {
             Ok(o) => o,
             Err(e) => {
@@ -655,6 +671,7 @@ impl Engine {
                 self.publish(st, out);
             } else if st.first_slot < k {
                 self.diag.solver_status = "replan arrived late".into();
+                self.lead_slots = (self.lead_slots * 2).min(1000);
                 out.push(Output::Log(
                     Level::Warn,
                     format!(

@@ -1,0 +1,553 @@
+//! The ROS 2 door: the `relay_planner` node on ros2-client / RustDDS.
+//!
+//! Topics (names before remapping):
+//! - in (best effort, so reliable and best-effort publishers both match):
+//!   `/relay/source`, `/relay/destination` (`geometry_msgs/msg/PointStamped`),
+//!   `/relay/eavesdroppers` (`geometry_msgs/msg/PoseArray`), `/relay/uav/odometry`
+//!   (`nav_msgs/msg/Odometry`);
+//! - out (reliable): `/relay/plan` (`relay_planner/msg/RelayPlan`, transient local, depth 1),
+//!   `/relay/setpoint` (`relay_planner/msg/SlotSetpoint`), `/relay/path` (`nav_msgs/msg/Path`,
+//!   transient local), `/relay/markers` (`visualization_msgs/msg/MarkerArray`, transient
+//!   local), `/diagnostics` (`diagnostic_msgs/msg/DiagnosticArray`), `/rosout`;
+//! - service `~/replan` (`std_srvs/srv/Trigger`), i.e. `/relay_planner/replan`.
+//!
+//! Every scenario parameter is declared on the node; a set is validated against the whole
+//! scenario before it is accepted, and a planning parameter triggers a replan.
+
+mod markers;
+
+use std::sync::{Arc, Mutex};
+use std::time::{Duration, Instant};
+
+use futures::StreamExt;
+use nalgebra::Vector2;
+use ros2_client::log::LogLevel;
+use ros2_client::qos::{Durability, History, Reliability, WhenFull};
+use ros2_client::{
+    Context, ContextOptions, Message, MessageTypeName, Name, Node, NodeName, NodeOptions,
+    ParameterValue as RosValue, Publisher, QosProfile, ServiceMapping, ServiceTypeName,
+};
+use thiserror::Error;
+use tokio::sync::mpsc;
+
+use crate::engine::{self, Engine, EngineConfig, Input, Level, Output, SolveRequest};
+use crate::model::Scenario;
+use crate::msgs::builtin_interfaces::Time;
+use crate::msgs::diagnostic_msgs::{DiagnosticArray, DiagnosticStatus, KeyValue};
+use crate::msgs::geometry_msgs::{Point, PointStamped, PoseArray, Vector3};
+use crate::msgs::nav_msgs::{Odometry, Path};
+use crate::msgs::rosgraph_msgs::Clock;
+use crate::msgs::std_msgs::Header;
+use crate::msgs::std_srvs::{TriggerRequest, TriggerResponse};
+use crate::msgs::visualization_msgs::MarkerArray;
+use crate::msgs::{plan_message, PlanMeta, RelayPlan, SlotSetpoint};
+use crate::params::{self, ParamValue};
+use crate::ros_args::{self, Parsed};
+
+/// Why the node could not run.
+#[derive(Debug, Error)]
+pub enum NodeError {
+    #[error(transparent)]
+    Args(#[from] ros_args::RosArgsError),
+    #[error(transparent)]
+    Params(#[from] params::ParamsError),
+    #[error("ROS 2 setup failed ({what}): {detail}")]
+    Setup { what: String, detail: String },
+    #[error("async runtime: {0}")]
+    Runtime(#[from] std::io::Error),
+}
+
+fn setup<E: std::fmt::Debug>(what: impl Into<String>) -> impl FnOnce(E) -> NodeError {
+    let what = what.into();
+    move |e| NodeError::Setup {
+        what,
+        detail: format!("{e:?}"),
+    }
+}
+
+impl Message for RelayPlan {}
+impl Message for SlotSetpoint {}
+impl Message for TriggerRequest {}
+impl Message for TriggerResponse {}
+
+/// Runs the node until Ctrl-C (blocking).
+pub fn run(ros: Parsed) -> Result<(), NodeError> {
+    let rt = tokio::runtime::Builder::new_multi_thread()
+        .worker_threads(2)
+        .enable_all()
+        .build()?;
+    rt.block_on(run_async(ros))
+}
+
+/// The scenario from `--params-file` and `-p` arguments, and `use_sim_time`.
+fn scenario_from_args(ros: &Parsed, node_name: &str) -> Result<(Scenario, bool), NodeError> {
+    let mut scenario = Scenario::paper();
+    let mut use_sim_time = false;
+    for file in &ros.params_files {
+        let text = std::fs::read_to_string(file).map_err(|error| params::ParamsError::Io {
+            path: file.clone(),
+            error,
+        })?;
+        scenario = params::parse_scenario_onto(&scenario, &text, &file.display().to_string())?;
+        use_sim_time = params::use_sim_time_in(&text).unwrap_or(use_sim_time);
+    }
+    let overrides: Vec<(String, ParamValue)> = ros
+        .params_for(node_name)
+        .map(|p| (p.name.clone(), p.value.clone()))
+        .collect();
+    for (name, value) in &overrides {
+        if name == "use_sim_time" {
+            use_sim_time = matches!(value, ParamValue::Bool(true));
+        }
+    }
+    let scenario = params::apply_overrides(&scenario, &overrides)?;
+    Ok((scenario, use_sim_time))
+}
+
+fn to_ros(v: &ParamValue) -> RosValue {
+    match v {
+        ParamValue::Bool(b) => RosValue::Boolean(*b),
+        ParamValue::Integer(i) => RosValue::Integer(*i),
+        ParamValue::Double(d) => RosValue::Double(*d),
+        ParamValue::String(s) => RosValue::String(s.clone()),
+        ParamValue::BoolArray(v) => RosValue::BooleanArray(v.clone()),
+        ParamValue::IntegerArray(v) => RosValue::IntegerArray(v.clone()),
+        ParamValue::DoubleArray(v) => RosValue::DoubleArray(v.clone()),
+        ParamValue::StringArray(v) => RosValue::StringArray(v.clone()),
+    }
+}
+
+fn from_ros(v: &RosValue) -> Option<ParamValue> {
+    Some(match v {
+        RosValue::Boolean(b) => ParamValue::Bool(*b),
+        RosValue::Integer(i) => ParamValue::Integer(*i),
+        RosValue::Double(d) => ParamValue::Double(*d),
+        RosValue::String(s) => ParamValue::String(s.clone()),
+        RosValue::BooleanArray(v) => ParamValue::BoolArray(v.clone()),
+        RosValue::IntegerArray(v) => ParamValue::IntegerArray(v.clone()),
+        RosValue::DoubleArray(v) => ParamValue::DoubleArray(v.clone()),
+        RosValue::StringArray(v) => ParamValue::StringArray(v.clone()),
+        RosValue::NotSet | RosValue::ByteArray(_) => return None,
+    })
+}
+
+const fn reliable(durability: Durability, depth: usize) -> QosProfile {
+    QosProfile {
+        reliability: Reliability::Reliable {
+            when_full: WhenFull::DEFAULT,
+        },
+        durability,
+        history: History::KeepLast { depth },
+        ..QosProfile::subscription_default()
+    }
+}
+
+const INPUT_QOS: QosProfile = QosProfile {
+    history: History::KeepLast { depth: 10 },
+    ..QosProfile::subscription_default()
+};
+
+/// A resolved, remapped topic name as ros2-client wants it.
+fn topic_name(ros: &Parsed, name: &str) -> Result<Name, NodeError> {
+    let remapped = ros.resolve_topic(name)?;
+    Name::parse(&remapped).map_err(setup(format!("topic name {remapped}")))
+}
+
+struct Outputs {
+    plan: Publisher<RelayPlan>,
+    setpoint: Publisher<SlotSetpoint>,
+    path: Publisher<Path>,
+    markers: Publisher<MarkerArray>,
+    diagnostics: Publisher<DiagnosticArray>,
+}
+
+async fn run_async(ros: Parsed) -> Result<(), NodeError> {
+    let node_name = ros.effective_node_name().to_string();
+    let namespace = ros.effective_namespace().to_string();
+    let (scenario, use_sim_time) = scenario_from_args(&ros, &node_name)?;
+    let domain_id = ros_args::domain_id_from_env(std::env::var("ROS_DOMAIN_ID").ok().as_deref())?;
+    let context = Context::with_options(ContextOptions::new().domain_id(domain_id))
+        .map_err(setup(format!("DDS domain {domain_id}")))?;
+
+    // Parameters: declared from the scenario; a set is checked against a copy of the whole
+    // scenario (so an invalid set changes nothing) and then handed to the engine.
+    let shared = Arc::new(Mutex::new(scenario.clone()));
+    let (param_tx, mut param_rx) = mpsc::unbounded_channel::<(String, Scenario)>();
+    let mut options = NodeOptions::new()
+        .enable_rosout(true)
+        .start_parameter_services(true);
+    for (name, value) in params::parameters(&scenario) {
+        options = options.declare_parameter(name, to_ros(&value));
+    }
+    let check = Arc::clone(&shared);
+    options = options.parameter_validator(Box::new(move |name, value| {
+        let Some(v) = from_ros(value) else {
+            return Err(format!("parameter '{name}': unsupported value type"));
+        };
+        let mut s = check
+            .lock()
+            .map_err(|_| "parameter lock poisoned".to_string())?
+            .clone();
+        params::set_parameter(&mut s, name, &v).map_err(|e| e.to_string())
+    }));
+    let apply = Arc::clone(&shared);
+    options = options.parameter_set_action(Box::new(move |name, value| {
+        let Some(v) = from_ros(value) else {
+            return Ok(());
+        };
+        let mut s = apply
+            .lock()
+            .map_err(|_| "parameter lock poisoned".to_string())?;
+        params::set_parameter(&mut s, name, &v).map_err(|e| e.to_string())?;
+        let _ = param_tx.send((name.to_string(), s.clone()));
+        Ok(())
+    }));
+    let mut node = context
+        .new_node(
+            NodeName::new(&namespace, &node_name).map_err(setup("node name"))?,
+            options,
+        )
+        .map_err(setup("node"))?;
+    if use_sim_time {
+        node.set_parameter("use_sim_time", RosValue::Boolean(true))
+            .map_err(|e| NodeError::Setup {
+                what: "use_sim_time".into(),
+                detail: e,
+            })?;
+    }
+
+    let topic = |node: &mut Node, name: &str, pkg: &str, ty: &str, qos: &QosProfile| {
+        let n = topic_name(&ros, name)?;
+        node.create_topic(&n, MessageTypeName::new(pkg, ty), qos)
+            .map_err(setup(format!("topic {name}")))
+    };
+    let latched = reliable(Durability::TransientLocal, 1);
+    let volatile = reliable(Durability::Volatile, 10);
+    let t_plan = topic(
+        &mut node,
+        "/relay/plan",
+        "relay_planner",
+        "RelayPlan",
+        &latched,
+    )?;
+    let t_setpoint = topic(
+        &mut node,
+        "/relay/setpoint",
+        "relay_planner",
+        "SlotSetpoint",
+        &volatile,
+    )?;
+    let t_path = topic(&mut node, "/relay/path", "nav_msgs", "Path", &latched)?;
+    let t_markers = topic(
+        &mut node,
+        "/relay/markers",
+        "visualization_msgs",
+        "MarkerArray",
+        &latched,
+    )?;
+    let t_diag = topic(
+        &mut node,
+        "/diagnostics",
+        "diagnostic_msgs",
+        "DiagnosticArray",
+        &volatile,
+    )?;
+    let out = Outputs {
+        plan: node
+            .create_publisher(&t_plan, None)
+            .map_err(setup("publisher /relay/plan"))?,
+        setpoint: node
+            .create_publisher(&t_setpoint, None)
+            .map_err(setup("publisher /relay/setpoint"))?,
+        path: node
+            .create_publisher(&t_path, None)
+            .map_err(setup("publisher /relay/path"))?,
+        markers: node
+            .create_publisher(&t_markers, None)
+            .map_err(setup("publisher /relay/markers"))?,
+        diagnostics: node
+            .create_publisher(&t_diag, None)
+            .map_err(setup("publisher /diagnostics"))?,
+    };
+    let t_src = topic(
+        &mut node,
+        "/relay/source",
+        "geometry_msgs",
+        "PointStamped",
+        &INPUT_QOS,
+    )?;
+    let t_dst = topic(
+        &mut node,
+        "/relay/destination",
+        "geometry_msgs",
+        "PointStamped",
+        &INPUT_QOS,
+    )?;
+    let t_eve = topic(
+        &mut node,
+        "/relay/eavesdroppers",
+        "geometry_msgs",
+        "PoseArray",
+        &INPUT_QOS,
+    )?;
+    let t_odo = topic(
+        &mut node,
+        "/relay/uav/odometry",
+        "nav_msgs",
+        "Odometry",
+        &INPUT_QOS,
+    )?;
+    // ros2-client's own /clock reader is typed builtin_interfaces/Time and does not match
+    // rosgraph_msgs/Clock publishers, so the node keeps simulated time itself.
+    let t_clock = topic(&mut node, "/clock", "rosgraph_msgs", "Clock", &INPUT_QOS)?;
+    let sub_clock = node
+        .create_subscription::<Clock>(&t_clock, None)
+        .map_err(setup("subscription /clock"))?;
+    let sub_src = node
+        .create_subscription::<PointStamped>(&t_src, None)
+        .map_err(setup("subscription /relay/source"))?;
+    let sub_dst = node
+        .create_subscription::<PointStamped>(&t_dst, None)
+        .map_err(setup("subscription /relay/destination"))?;
+    let sub_eve = node
+        .create_subscription::<PoseArray>(&t_eve, None)
+        .map_err(setup("subscription /relay/eavesdroppers"))?;
+    let sub_odo = node
+        .create_subscription::<Odometry>(&t_odo, None)
+        .map_err(setup("subscription /relay/uav/odometry"))?;
+    let service_qos = reliable(Durability::Volatile, 10);
+    let replan_name = topic_name(&ros, "~/replan")?;
+    let server = node
+        .create_server::<TriggerRequest, TriggerResponse>(
+            ServiceMapping::Enhanced,
+            &replan_name,
+            &ServiceTypeName::new("std_srvs", "Trigger"),
+            service_qos.clone(),
+            service_qos,
+        )
+        .map_err(setup("service replan"))?;
+    let spinner = node.spinner().map_err(setup("spinner"))?;
+    tokio::spawn(spinner.spin());
+
+    let log = |node: &Node, level: Level, msg: &str| {
+        eprintln!(
+            "[{}] [{node_name}]: {msg}",
+            match level {
+                Level::Info => "INFO",
+                Level::Warn => "WARN",
+                Level::Error => "ERROR",
+            }
+        );
+        let lvl = match level {
+            Level::Info => LogLevel::Info,
+            Level::Warn => LogLevel::Warn,
+            Level::Error => LogLevel::Error,
+        };
+        ros2_client::rosout!(*node, lvl, "{}", msg);
+    };
+
+    let mut clock_stream = Box::pin(sub_clock.async_stream());
+    let mut sim_now: Option<f64> = None;
+    let wall_now = || node.time_now_not_simulated().to_nanos() as f64 * 1e-9;
+    // With simulated time the mission starts at the first /clock.
+    while use_sim_time && sim_now.is_none() {
+        tokio::select! {
+            Some(Ok((c, _))) = clock_stream.next() => sim_now = Some(c.clock.as_secs_f64()),
+            _ = tokio::signal::ctrl_c() => return Ok(()),
+        }
+    }
+    let now_s = |sim_now: Option<f64>| {
+        if use_sim_time {
+            sim_now.unwrap_or(0.0)
+        } else {
+            wall_now()
+        }
+    };
+    let frame = || {
+        shared
+            .lock()
+            .map(|s| s.frame_id.clone())
+            .unwrap_or_else(|_| "map".into())
+    };
+    let mut engine = Engine::new(scenario.clone(), EngineConfig::from_scenario(&scenario));
+    let (solve_tx, mut solve_rx) =
+        mpsc::unbounded_channel::<(u64, Result<Box<crate::planner::PlanOutcome>, String>, f64)>();
+    let spawn_solve = |req: Box<SolveRequest>| {
+        let tx = solve_tx.clone();
+        tokio::task::spawn_blocking(move || {
+            let t0 = Instant::now();
+            let result = engine::solve(&req);
+            let _ = tx.send((req.id, result, t0.elapsed().as_secs_f64()));
+        });
+    };
+    let mut pending = engine.start(now_s(sim_now));
+    log(
+        &node,
+        Level::Info,
+        &format!(
+            "planning the start-up mission: T = {} s, {} slots",
+            scenario.horizon_s,
+            scenario.slots()
+        ),
+    );
+    let mut src_stream = Box::pin(sub_src.async_stream());
+    let mut dst_stream = Box::pin(sub_dst.async_stream());
+    let mut eve_stream = Box::pin(sub_eve.async_stream());
+    let mut odo_stream = Box::pin(sub_odo.async_stream());
+    let mut req_stream = Box::pin(server.receive_request_stream());
+    let mut ctrl_c = Box::pin(tokio::signal::ctrl_c());
+    let mut tick = tokio::time::interval(Duration::from_millis(10));
+    tick.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Skip);
+    loop {
+        for o in pending.drain(..) {
+            match o {
+                Output::SolveRequested(req) => spawn_solve(req),
+                Output::Log(level, msg) => log(&node, level, &msg),
+                Output::MissionComplete => {}
+                other => publish(&out, &engine, other, &frame(), now_s(sim_now)),
+            }
+        }
+        let input = tokio::select! {
+            _ = &mut ctrl_c => break,
+            _ = tick.tick() => Input::Tick,
+            Some(c) = clock_stream.next() => match c {
+                Ok((c, _)) => { sim_now = Some(c.clock.as_secs_f64()); Input::Tick }
+                Err(e) => { log(&node, Level::Warn, &format!("/clock: {e:?}")); continue }
+            },
+            Some((id, result, secs)) = solve_rx.recv() => Input::SolveFinished { id, result, solve_time_s: secs },
+            Some((name, s)) = param_rx.recv() => Input::ParameterSet { name, scenario: Box::new(s) },
+            Some(m) = src_stream.next() => match m {
+                Ok((p, _)) => Input::Source(Vector2::new(p.point.x, p.point.y)),
+                Err(e) => { log(&node, Level::Warn, &format!("/relay/source: {e:?}")); continue }
+            },
+            Some(m) = dst_stream.next() => match m {
+                Ok((p, _)) => Input::Destination(Vector2::new(p.point.x, p.point.y)),
+                Err(e) => { log(&node, Level::Warn, &format!("/relay/destination: {e:?}")); continue }
+            },
+            Some(m) = eve_stream.next() => match m {
+                Ok((p, _)) => Input::Eavesdroppers(p.poses.iter().map(|q| Vector2::new(q.position.x, q.position.y)).collect()),
+                Err(e) => { log(&node, Level::Warn, &format!("/relay/eavesdroppers: {e:?}")); continue }
+            },
+            Some(m) = odo_stream.next() => match m {
+                Ok((o, _)) => Input::Odometry {
+                    position: Vector2::new(o.pose.pose.position.x, o.pose.pose.position.y),
+                    velocity: Vector2::new(o.twist.twist.linear.x, o.twist.twist.linear.y),
+                },
+                Err(e) => { log(&node, Level::Warn, &format!("/relay/uav/odometry: {e:?}")); continue }
+            },
+            Some(r) = req_stream.next() => match r {
+                Ok((id, _)) => {
+                    let busy = engine.diagnostics().solver_status.clone();
+                    let message = if engine.is_complete() { "starting a new mission".to_string() } else { format!("replan requested (solver: {busy})") };
+                    if let Err(e) = server.async_send_response(id, TriggerResponse { success: true, message }).await {
+                        log(&node, Level::Warn, &format!("replan service response: {e:?}"));
+                    }
+                    Input::ReplanRequested
+                }
+                Err(e) => { log(&node, Level::Warn, &format!("replan service: {e:?}")); continue }
+            },
+        };
+        pending = engine.handle(now_s(sim_now), input);
+    }
+    log(&node, Level::Info, "shutting down");
+    node.stop_spinner();
+    Ok(())
+}
+
+fn time(s: f64) -> Time {
+    Time::from_secs_f64(s)
+}
+
+fn publish(out: &Outputs, engine: &Engine, o: Output, frame_id: &str, now_s: f64) {
+    let stamp = time(now_s);
+    let header = Header {
+        stamp,
+        frame_id: frame_id.to_string(),
+    };
+    match o {
+        Output::Plan {
+            plan,
+            mission_start_s,
+        } => {
+            let meta = PlanMeta {
+                plan_id: plan.plan_id,
+                first_slot: plan.first_slot,
+                stamp,
+                frame_id,
+                mission_start: time(mission_start_s),
+                slot_s: plan.scenario.slot_s,
+                altitude_m: plan.scenario.altitude_m,
+                iterations: plan.iterations,
+                solve_time_s: plan.solve_time_s,
+                trigger: &plan.trigger,
+                status: &plan.status,
+            };
+            let msg = plan_message(&plan.plan, &plan.evaluation, &meta);
+            let _ = out.plan.publish(msg);
+            let _ = out.path.publish(markers::path(&plan, &header));
+            let _ = out.markers.publish(markers::markers(&plan, &header));
+        }
+        Output::Setpoint(sp) => {
+            let msg = SlotSetpoint {
+                header: Header {
+                    stamp: time(sp.stamp_s),
+                    frame_id: frame_id.to_string(),
+                },
+                plan_id: sp.plan_id,
+                slot: sp.slot,
+                position: Point {
+                    x: sp.position_m.x,
+                    y: sp.position_m.y,
+                    z: sp.altitude_m,
+                },
+                velocity: Vector3 {
+                    x: sp.velocity_mps.x,
+                    y: sp.velocity_mps.y,
+                    z: 0.0,
+                },
+                acceleration: Vector3 {
+                    x: sp.acceleration_mps2.x,
+                    y: sp.acceleration_mps2.y,
+                    z: 0.0,
+                },
+                source_power_w: sp.source_power_w,
+                relay_power_w: sp.relay_power_w,
+                receive_fraction: sp.receive_fraction,
+            };
+            let _ = out.setpoint.publish(msg);
+        }
+        Output::Diagnostics(d) => {
+            let level = if d.solver_status == "ok" || d.solver_status == "starting" {
+                DiagnosticStatus::OK
+            } else {
+                DiagnosticStatus::WARN
+            };
+            let kv = |k: &str, v: String| KeyValue {
+                key: k.to_string(),
+                value: v,
+            };
+            let status = DiagnosticStatus {
+                level,
+                name: "relay_planner: planner".into(),
+                message: d.solver_status.clone(),
+                hardware_id: String::new(),
+                values: vec![
+                    kv("last_solve_time_s", format!("{:.3}", d.last_solve_time_s)),
+                    kv("see_bits_per_joule", format!("{:.1}", d.see_bits_per_joule)),
+                    kv("inputs_rejected", d.inputs_rejected.to_string()),
+                    kv("plans_published", d.plans_published.to_string()),
+                    kv("mission_complete", d.mission_complete.to_string()),
+                    kv(
+                        "current_plan_id",
+                        engine.current().map_or(0, |c| c.plan_id).to_string(),
+                    ),
+                ],
+            };
+            let _ = out.diagnostics.publish(DiagnosticArray {
+                header,
+                status: vec![status],
+            });
+        }
+        Output::SolveRequested(_) | Output::Log(..) | Output::MissionComplete => {}
+    }
+}

@@ -1,0 +1,322 @@
+"""The relay_planner node against a real ROS 2 Jazzy stack (rclpy over Fast DDS).
+
+Each test starts the node binary it tests (RELAY_PLANNER_BIN, default
+target/release/relay_planner) on a short scenario, and talks to it with the calls the
+`ros2` CLI makes. Run with the environment of scripts/setup_ros_venv.sh:
+
+    source build/ros/env.sh && python -m pytest tests/ros -v
+"""
+
+import math
+import os
+import signal
+import subprocess
+import tempfile
+import time
+from pathlib import Path
+
+import pytest
+import rclpy
+from builtin_interfaces.msg import Time
+from geometry_msgs.msg import Pose, PoseArray
+from rcl_interfaces.msg import Parameter, ParameterType, ParameterValue
+from rcl_interfaces.srv import GetParameters, ListParameters, SetParameters
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from rosgraph_msgs.msg import Clock
+from std_srvs.srv import Trigger
+
+from relay_planner.msg import RelayPlan, SlotSetpoint
+
+ROOT = Path(__file__).resolve().parents[2]
+BIN = os.environ.get("RELAY_PLANNER_BIN", str(ROOT / "target" / "release" / "relay_planner"))
+
+SHORT = """relay_planner:
+  ros__parameters:
+    horizon_s: {horizon}
+    start_xy_m: [-600.0, -200.0]
+    final_xy_m: [600.0, -200.0]
+    source_xy_m: [-500.0, 0.0]
+    destination_xy_m: [500.0, 0.0]
+    eavesdroppers_xy_m: [200.0, -200.0]
+    max_iterations: {iterations}
+    min_replan_interval_s: 0.0
+"""
+
+LATCHED = QoSProfile(
+    depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL, reliability=ReliabilityPolicy.RELIABLE
+)
+
+
+class Node_:
+    """A started relay_planner process and its log."""
+
+    def __init__(self, horizon=60.0, iterations=30, extra=()):
+        self.dir = tempfile.TemporaryDirectory()
+        params = Path(self.dir.name) / "params.yaml"
+        params.write_text(SHORT.format(horizon=horizon, iterations=iterations))
+        self.log_path = Path(self.dir.name) / "node.log"
+        self.log = open(self.log_path, "w")
+        self.proc = subprocess.Popen(
+            [BIN, "--ros-args", "--params-file", str(params), *extra],
+            stdout=self.log,
+            stderr=subprocess.STDOUT,
+        )
+
+    def stop(self):
+        if self.proc.poll() is None:
+            self.proc.send_signal(signal.SIGINT)
+            try:
+                self.proc.wait(timeout=10)
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+        self.log.close()
+
+    def text(self):
+        return self.log_path.read_text()
+
+
+@pytest.fixture(scope="module")
+def ros():
+    rclpy.init()
+    node = Node("relay_planner_test")
+    yield node
+    node.destroy_node()
+    rclpy.shutdown()
+
+
+def spin_until(node, cond, timeout):
+    t0 = time.time()
+    while time.time() - t0 < timeout:
+        rclpy.spin_once(node, timeout_sec=0.05)
+        if cond():
+            return True
+    return cond()
+
+
+def call(node, srv_type, name, request, timeout=20.0):
+    client = node.create_client(srv_type, name)
+    try:
+        assert client.wait_for_service(timeout_sec=timeout), f"{name} not available"
+        future = client.call_async(request)
+        # The first call after discovery can stall about 3 s (Fast DDS heartbeat period).
+        assert spin_until(node, future.done, timeout), f"{name} did not answer"
+        return future.result()
+    finally:
+        node.destroy_client(client)
+
+
+def newest(plans):
+    return max(plans, key=lambda p: p.plan_id)
+
+
+def stamp_s(t):
+    return t.sec + t.nanosec * 1e-9
+
+
+def check_plan(msg, v_max=40.0, a_max=5.0, budget_w=0.01, final=(600.0, -200.0), eve=(200.0, -200.0)):
+    """(P1)'s constraints checked from the RelayPlan message alone; returns violations."""
+    out = []
+    dt = msg.slot_s
+    s = msg.slots
+    for a, b in zip(s, s[1:]):
+        ax, ay = b.acceleration.x, b.acceleration.y
+        qx = a.position.x + a.velocity.x * dt + 0.5 * ax * dt * dt
+        qy = a.position.y + a.velocity.y * dt + 0.5 * ay * dt * dt
+        if math.hypot(qx - b.position.x, qy - b.position.y) > 1e-3:
+            out.append(f"kinematics q at slot {b.slot}")
+        if math.hypot(a.velocity.x + ax * dt - b.velocity.x, a.velocity.y + ay * dt - b.velocity.y) > 1e-3:
+            out.append(f"kinematics v at slot {b.slot}")
+    for sp in s:
+        if math.hypot(sp.velocity.x, sp.velocity.y) > v_max * (1 + 1e-6):
+            out.append(f"speed at slot {sp.slot}")
+        if math.hypot(sp.acceleration.x, sp.acceleration.y) > a_max * (1 + 1e-6):
+            out.append(f"acceleration at slot {sp.slot}")
+        if not 0.0 <= sp.receive_fraction <= 1.0:
+            out.append(f"lambda at slot {sp.slot}")
+        if sp.source_power_w < 0 or sp.relay_power_w < 0:
+            out.append(f"negative power at slot {sp.slot}")
+    n = len(s)
+    for what, p in (("source", [x.source_power_w for x in s]), ("relay", [x.relay_power_w for x in s])):
+        if sum(p) / n > budget_w * (1 + 1e-6):
+            out.append(f"{what} budget")
+    if math.hypot(s[-1].position.x - final[0], s[-1].position.y - final[1]) > 1e-3:
+        out.append("final point")
+    for k, sp in enumerate(s):
+        if sp.slot != msg.first_slot + k:
+            out.append(f"slot numbering at {k}")
+        if abs(stamp_s(sp.header.stamp) - (stamp_s(msg.mission_start) + (sp.slot - 1) * dt)) > 1e-6:
+            out.append(f"stamp of slot {sp.slot}")
+    # Information causality with the model's rates (gamma0 = 1e9 / W, H = 100 m, B = 1 MHz).
+    g0, h2, bw = 1e9, 100.0**2, 1e6
+    src, dst = (-500.0, 0.0), (500.0, 0.0)
+    buffer = msg.buffered_bits_at_start
+    for sp in s:
+        d2 = lambda w: (sp.position.x - w[0]) ** 2 + (sp.position.y - w[1]) ** 2 + h2
+        sr = math.log2(1 + g0 * sp.source_power_w / d2(src))
+        d_se = math.dist(src, eve)
+        se = math.log2(1 + 1e-3 * 1e-5 * d_se**-3 / 1e-14 * sp.source_power_w)
+        rd = math.log2(1 + g0 * sp.relay_power_w / d2(dst))
+        lam = sp.receive_fraction
+        forwarded = bw * dt * (1 - lam) * rd
+        if forwarded > buffer + 1.0:
+            out.append(f"causality at slot {sp.slot}")
+        buffer += bw * dt * max(lam * (sr - se), 0.0) - forwarded
+    return out
+
+
+@pytest.fixture(scope="module")
+def planner(ros):
+    node = Node_()
+    plans = []
+    ros.create_subscription(RelayPlan, "/relay/plan", plans.append, LATCHED)
+    assert spin_until(ros, lambda: plans, 60), node.text()
+    yield node, plans
+    node.stop()
+
+
+def test_graph_names_and_types(ros, planner):
+    assert ("relay_planner", "/") in ros.get_node_names_and_namespaces()
+    topics = dict(ros.get_topic_names_and_types())
+    expected = {
+        "/relay/plan": "relay_planner/msg/RelayPlan",
+        "/relay/setpoint": "relay_planner/msg/SlotSetpoint",
+        "/relay/path": "nav_msgs/msg/Path",
+        "/relay/markers": "visualization_msgs/msg/MarkerArray",
+        "/diagnostics": "diagnostic_msgs/msg/DiagnosticArray",
+        "/relay/source": "geometry_msgs/msg/PointStamped",
+        "/relay/destination": "geometry_msgs/msg/PointStamped",
+        "/relay/eavesdroppers": "geometry_msgs/msg/PoseArray",
+        "/relay/uav/odometry": "nav_msgs/msg/Odometry",
+        "/rosout": "rcl_interfaces/msg/Log",
+    }
+    for name, ty in expected.items():
+        assert ty in topics.get(name, []), f"{name}: {topics.get(name)}"
+    services = dict(ros.get_service_names_and_types())
+    assert "std_srvs/srv/Trigger" in services.get("/relay_planner/replan", [])
+    assert "rcl_interfaces/srv/SetParameters" in services.get("/relay_planner/set_parameters", [])
+
+
+def test_late_joiner_gets_the_plan_and_setpoints_come_once_per_slot(ros, planner):
+    _, plans = planner
+    late = []
+    ros.create_subscription(RelayPlan, "/relay/plan", late.append, LATCHED)
+    assert spin_until(ros, lambda: late, 20), "a late joiner got no plan"
+    plan = newest(late)
+    assert plan.trigger == "startup" and plan.first_slot == 1 and len(plan.slots) == 60
+    assert check_plan(plan) == []
+    setpoints = []
+    ros.create_subscription(SlotSetpoint, "/relay/setpoint", setpoints.append, 10)
+    assert spin_until(ros, lambda: len(setpoints) >= 4, 10)
+    slots = [s.slot for s in setpoints]
+    assert all(b - a == 1 for a, b in zip(slots, slots[1:])), slots
+    stamps = [stamp_s(s.header.stamp) for s in setpoints]
+    assert all(abs(b - a - 1.0) < 1e-6 for a, b in zip(stamps, stamps[1:])), stamps
+    assert all(abs(s.position.z - 100.0) < 1e-9 for s in setpoints)
+
+
+def test_moved_eavesdropper_replans_from_the_current_slot(ros, planner):
+    node, plans = planner
+    setpoints = []
+    ros.create_subscription(SlotSetpoint, "/relay/setpoint", setpoints.append, 10)
+    pub = ros.create_publisher(PoseArray, "/relay/eavesdroppers", 10)
+    before = newest(plans).plan_id
+    msg = PoseArray()
+    pose = Pose()
+    pose.position.x, pose.position.y = 200.0, 150.0
+    msg.poses = [pose]
+    spin_until(ros, lambda: setpoints, 5)
+    t_sent = time.time()
+    pub.publish(msg)
+    assert spin_until(ros, lambda: newest(plans).plan_id > before, 30), node.text()
+    latency = time.time() - t_sent
+    plan = newest(plans)
+    assert plan.trigger.startswith("eavesdroppers moved"), plan.trigger
+    assert "350.0 m" in plan.trigger
+    # Published at the boundary of its first slot: that slot's setpoint comes from it.
+    assert spin_until(ros, lambda: any(s.plan_id == plan.plan_id for s in setpoints), 5)
+    first = next(s for s in setpoints if s.plan_id == plan.plan_id)
+    assert first.slot == plan.first_slot
+    violations = check_plan(plan, eve=(200.0, 150.0))
+    assert violations == [], violations
+    print(f"\nreplan latency (input sent -> plan received), T = 60 s: {latency:.2f} s")
+
+
+def test_parameters_list_get_set(ros, planner):
+    node, plans = planner
+    r = call(ros, ListParameters, "/relay_planner/list_parameters", ListParameters.Request())
+    names = set(r.result.names)
+    for name in ("horizon_s", "eavesdroppers_xy_m", "v_max_mps", "replan_threshold_m", "use_sim_time"):
+        assert name in names
+    r = call(ros, GetParameters, "/relay_planner/get_parameters", GetParameters.Request(names=["horizon_s", "subslots"]))
+    assert r.values[0].type == ParameterType.PARAMETER_DOUBLE and r.values[0].double_value == 60.0
+    assert r.values[1].type == ParameterType.PARAMETER_INTEGER and r.values[1].integer_value == 100
+    bad = Parameter(name="slot_s", value=ParameterValue(type=ParameterType.PARAMETER_DOUBLE, double_value=-1.0))
+    r = call(ros, SetParameters, "/relay_planner/set_parameters", SetParameters.Request(parameters=[bad]))
+    assert not r.results[0].successful and "slot_s" in r.results[0].reason
+    r = call(ros, GetParameters, "/relay_planner/get_parameters", GetParameters.Request(names=["slot_s"]))
+    assert r.values[0].double_value == 1.0, "an invalid set must change nothing"
+    before = newest(plans).plan_id
+    good = Parameter(name="c2", value=ParameterValue(type=ParameterType.PARAMETER_DOUBLE, double_value=2300.0))
+    r = call(ros, SetParameters, "/relay_planner/set_parameters", SetParameters.Request(parameters=[good]))
+    assert r.results[0].successful, r.results[0].reason
+    assert spin_until(ros, lambda: newest(plans).plan_id > before, 30), node.text()
+    assert newest(plans).trigger == "parameter c2"
+
+
+def test_replan_service_answers(ros, planner):
+    node, plans = planner
+    before = newest(plans).plan_id
+    r = call(ros, Trigger, "/relay_planner/replan", Trigger.Request())
+    assert r.success, r.message
+    assert spin_until(ros, lambda: newest(plans).plan_id > before, 30), node.text()
+    assert newest(plans).trigger == "service"
+
+
+def test_sim_time_follows_the_clock(ros):
+    node = Node_(extra=["-p", "use_sim_time:=true", "-r", "__node:=relay_planner_sim", "-r", "/relay/plan:=/sim/plan", "-r", "/relay/setpoint:=/sim/setpoint"])
+    try:
+        clock = ros.create_publisher(Clock, "/clock", 10)
+        plans, setpoints = [], []
+        ros.create_subscription(RelayPlan, "/sim/plan", plans.append, LATCHED)
+        ros.create_subscription(SlotSetpoint, "/sim/setpoint", setpoints.append, 10)
+        t_sim = 1000.0
+
+        def tick(dt):
+            nonlocal t_sim
+            t_sim += dt
+            clock.publish(Clock(clock=Time(sec=int(t_sim), nanosec=int((t_sim % 1) * 1e9))))
+
+        t0 = time.time()
+        while not plans and time.time() - t0 < 60:
+            tick(0.0)
+            spin_until(ros, lambda: plans, 0.1)
+        assert plans, node.text()
+        start = stamp_s(newest(plans).mission_start)
+        assert 1000.0 <= start < 1001.0, start
+        # Five simulated seconds, fast: five more slots, stamped on the simulated clock.
+        for _ in range(50):
+            tick(0.1)
+            spin_until(ros, lambda: False, 0.03)
+        spin_until(ros, lambda: len(setpoints) >= 5, 5)
+        slots = sorted({s.slot for s in setpoints})
+        assert slots[:5] == [1, 2, 3, 4, 5] or slots[-1] >= 5, slots
+        for s in setpoints:
+            assert abs(stamp_s(s.header.stamp) - (start + (s.slot - 1))) < 1e-6
+    finally:
+        node.stop()
+
+
+def test_largest_plan_crosses_the_wire(ros):
+    """A 450-slot plan (well over 64 KB) arrives intact."""
+    node = Node_(horizon=450.0, iterations=3, extra=["-r", "__node:=relay_planner_big", "-r", "/relay/plan:=/big/plan"])
+    try:
+        plans = []
+        ros.create_subscription(RelayPlan, "/big/plan", plans.append, LATCHED)
+        assert spin_until(ros, lambda: plans, 120), node.text()
+        plan = newest(plans)
+        assert len(plan.slots) == 450
+        assert [s.slot for s in plan.slots] == list(range(1, 451))
+        assert check_plan(plan) == []
+    finally:
+        node.stop()
