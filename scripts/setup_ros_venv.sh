@@ -5,7 +5,7 @@
 # Usage (from anywhere; runs as root on Debian 12 with CPython 3.11):
 #   bash scripts/setup_ros_venv.sh
 #   source build/ros/env.sh
-#   python tests/ros/smoke_msgs.py
+#   python tests/ros/test_smoke_msgs.py
 #
 # Idempotent: a second run reuses the venv, skips pip when the requirement list is unchanged,
 # and re-runs only cmake's incremental configure/build/install (a few seconds).
@@ -236,4 +236,4 @@ echo
 echo "Environment for tests ($ENV_FILE):"
 grep '^export' "$ENV_FILE"
 echo
-echo "Use: source $ENV_FILE && python $REPO/tests/ros/smoke_msgs.py"
+echo "Use: source $ENV_FILE && python $REPO/tests/ros/test_smoke_msgs.py"

@@ -4,7 +4,7 @@
 Run with the environment file sourced:
 
     source build/ros/env.sh
-    python tests/ros/smoke_msgs.py
+    python tests/ros/test_smoke_msgs.py
 
 Checks that
   * relay_planner.msg (generated from msg/ by rosidl) imports, builds, and round-trips
