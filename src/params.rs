@@ -371,6 +371,11 @@ pub const PARAMETERS: &[ParamInfo] = &[
         "",
         "node: frame of every published position (header.frame_id)",
     ),
+    info(
+        "replan_max_iterations",
+        "",
+        "node: outer-iteration cap of a replan (warm-started), bounding replan latency",
+    ),
 ];
 
 fn xy(p: &Vector2<f64>) -> ParamValue {
@@ -421,6 +426,7 @@ pub fn get_parameter(s: &Scenario, name: &str) -> Option<ParamValue> {
         "replan_threshold_m" => Double(s.replan_threshold_m),
         "min_replan_interval_s" => Double(s.min_replan_interval_s),
         "frame_id" => ParamValue::String(s.frame_id.clone()),
+        "replan_max_iterations" => Integer(i64::from(s.replan_max_iterations)),
         _ => return None,
     })
 }
@@ -560,6 +566,7 @@ fn assign(s: &mut Scenario, name: &str, v: &ParamValue) -> Result<(), ParamsErro
         "joint_step" => s.joint_step = to_bool(name, v)?,
         "replan_threshold_m" => s.replan_threshold_m = to_double(name, v)?,
         "min_replan_interval_s" => s.min_replan_interval_s = to_double(name, v)?,
+        "replan_max_iterations" => s.replan_max_iterations = to_u32(name, v)?,
         "frame_id" => match v {
             ParamValue::String(text) => s.frame_id = text.clone(),
             other => return Err(wrong_type(name, "string", other)),
@@ -739,6 +746,7 @@ pub fn validate_scenario(s: &Scenario) -> Result<(), ParamsError> {
     }
     at_least_one("max_iterations", s.max_iterations)?;
     at_least_one("subslots", s.subslots)?;
+    at_least_one("replan_max_iterations", s.replan_max_iterations)?;
     // Peak below average is allowed: the average budget then simply never binds. A stored
     // `Some(inf)` is rejected because `None` is the one spelling of "no cap".
     for (name, p) in [

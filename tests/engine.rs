@@ -272,7 +272,12 @@ fn slow_solves_start_replans_further_ahead() {
         panic!("no start-up request")
     };
     let result = relay_planner::engine::solve(&req);
-    // A 3 s start-up solve: replans lead by ceil(1.5 * 3 / 1) = 5 slots.
+    // A 3 s start-up solve of `iters` outer iterations: a replan (capped at
+    // replan_max_iterations = 20) is expected to take 3 / iters * 20 s; it leads by 1.5 times
+    // that, in slots.
+    let iters = result.as_ref().map(|o| o.iterations).expect("plans");
+    let lead = (1.5 * 3.0 / f64::from(iters) * 20.0).ceil() as u32;
+    assert!(lead > 1);
     e.handle(
         0.0,
         Input::SolveFinished {
@@ -292,6 +297,7 @@ fn slow_solves_start_replans_further_ahead() {
             }
         })
         .expect("a replan request");
-    assert_eq!(req.first_slot, 3 + 5);
-    assert_eq!(req.mission.slots, 40 - 7);
+    assert_eq!(req.first_slot, 3 + lead);
+    assert_eq!(req.mission.slots as u32, 40 - (3 + lead - 1));
+    assert_eq!(req.scenario.max_iterations, 20);
 }

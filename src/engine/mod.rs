@@ -48,7 +48,12 @@ impl EngineConfig {
 }
 
 /// Parameters that change how the node replans or publishes, not what it plans.
-pub const NODE_PARAMETERS: [&str; 3] = ["replan_threshold_m", "min_replan_interval_s", "frame_id"];
+pub const NODE_PARAMETERS: [&str; 4] = [
+    "replan_threshold_m",
+    "min_replan_interval_s",
+    "frame_id",
+    "replan_max_iterations",
+];
 
 /// Largest coordinate accepted from an input, m (anything larger is a unit or frame error).
 pub const MAX_COORDINATE_M: f64 = 1.0e6;
@@ -470,6 +475,7 @@ impl Engine {
         let mut s = self.wanted.clone();
         s.horizon_s = remaining as f64 * s.slot_s;
         s.start_xy_m = q;
+        s.max_iterations = s.max_iterations.min(s.replan_max_iterations);
         let mission = Mission {
             slots: remaining as usize,
             start_xy_m: q,
@@ -573,9 +579,13 @@ impl Engine {
             return;
         };
         self.diag.last_solve_time_s = solve_time_s;
-        // Lead for the next replan: the last solve time with a margin, in slots.
+        // Lead for the next replan: the time of a replan at the last solve's pace per outer
+        // iteration, with a margin, in slots.
         let dt = self.wanted.slot_s;
-        self.lead_slots = ((1.5 * solve_time_s / dt).ceil() as u32).clamp(1, 1000);
+        let iterations = result.as_ref().map_or(1, |o| o.iterations.max(1));
+        let per_iteration_s = solve_time_s / f64::from(iterations);
+        let expected_s = per_iteration_s * f64::from(self.wanted.replan_max_iterations);
+        self.lead_slots = ((1.5 * expected_s / dt).ceil() as u32).clamp(1, 1000);
         let outcome = match result {
             Ok(o) => o,
             Err(e) => {

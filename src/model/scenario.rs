@@ -75,6 +75,9 @@ pub struct Scenario {
     pub min_replan_interval_s: f64,
     /// Node: frame of every published position (header.frame_id).
     pub frame_id: String,
+    /// Node: outer-iteration cap of a replan (warm-started from the plan being flown), which
+    /// bounds the replan latency.
+    pub replan_max_iterations: u32,
 }
 
 /// dBm to W.
@@ -121,6 +124,7 @@ impl Scenario {
             replan_threshold_m: 10.0,
             min_replan_interval_s: 5.0,
             frame_id: "map".to_string(),
+            replan_max_iterations: 20,
         }
     }
 
