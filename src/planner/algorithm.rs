@@ -101,17 +101,10 @@ fn offered(p: &[f64], budget_w: f64) -> Vec<f64> {
         .collect()
 }
 
+/// Worst-case S -> E rate per slot at powers `ps_w`, bit/s/Hz.
 pub(super) fn se_rates(ctx: &Context, ps_w: &[f64]) -> Vec<f64> {
     ps_w.iter()
-        .map(|&p| {
-            (0..ctx.k())
-                .map(|k| {
-                    crate::model::channel::log2_1p(
-                        ctx.scenario.source_eavesdropper_snr_per_w(k) * p,
-                    )
-                })
-                .fold(0.0, f64::max)
-        })
+        .map(|&p| ctx.se_rate(p / ctx.units.source_w))
         .collect()
 }
 

@@ -58,6 +58,26 @@ impl<'a> Context<'a> {
         self.units.sq_dist(self.scenario, q, w)
     }
 
+    /// Ground positions and altitude in length units, as the subproblems use them.
+    pub fn scaled(&self) -> Scaled {
+        let s = self.scenario;
+        let l = self.units.length_m;
+        Scaled {
+            h2: (s.altitude_m / l).powi(2),
+            source: s.source_xy_m / l,
+            destination: s.destination_xy_m / l,
+            eavesdroppers: s.eavesdroppers_xy_m.iter().map(|w| w / l).collect(),
+        }
+    }
+
+    /// Worst-case S -> E rate log2(1 + h_SE,k p), bit/s/Hz, at scaled source power `ps`.
+    pub fn se_rate(&self, ps: f64) -> f64 {
+        self.h_se
+            .iter()
+            .map(|h| (h * ps).ln_1p() / std::f64::consts::LN_2)
+            .fold(0.0, f64::max)
+    }
+
     /// Per-slot peak of the scaled source power (a large finite cap when unset).
     pub fn source_cap(&self) -> f64 {
         (self.scenario.source_power_peak_w() / self.units.source_w).min(self.n() as f64)
@@ -67,6 +87,15 @@ impl<'a> Context<'a> {
     pub fn relay_cap(&self) -> f64 {
         (self.scenario.relay_power_peak_w() / self.units.relay_w).min(self.n() as f64)
     }
+}
+
+/// Ground geometry in length units: H^2, S, D and the eavesdroppers.
+#[derive(Debug, Clone)]
+pub struct Scaled {
+    pub h2: f64,
+    pub source: Vector2<f64>,
+    pub destination: Vector2<f64>,
+    pub eavesdroppers: Vec<Vector2<f64>>,
 }
 
 /// A trajectory in the plan's index convention (q, v on 0..=N, a on 0..N-1), SI units.

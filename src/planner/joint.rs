@@ -10,6 +10,7 @@
 //! with u_re <= phi_re^lb (eq. re_lb) and the propulsion terms as in (P1.3.2). One Dinkelbach
 //! step at mu = current SEE: any solution with a nonnegative objective has SEE >= mu.
 
+use super::causality;
 use super::context::{Context, Iterate, Trajectory};
 use super::kinematics::Kinematics;
 use super::trajectory::add_propulsion;
@@ -33,18 +34,11 @@ pub fn step(
     cur: &Iterate,
     mu: f64,
 ) -> Result<JointStep, ConicError> {
-    let s = ctx.scenario;
     let u = ctx.units;
     let n = ctx.n();
     let nf = n as f64;
-    let h2 = (s.altitude_m / u.length_m).powi(2);
-    let wd = s.destination_xy_m / u.length_m;
-    let ws = s.source_xy_m / u.length_m;
-    let we: Vec<_> = s
-        .eavesdroppers_xy_m
-        .iter()
-        .map(|w| w / u.length_m)
-        .collect();
+    let g = ctx.scaled();
+    let (h2, wd, ws, we) = (g.h2, g.destination, g.source, &g.eavesdroppers);
     let (cap_s, cap_r) = (ctx.source_cap(), ctx.relay_cap());
     let mut m = Model::new();
     let kin = Kinematics::add(&mut m, ctx);
@@ -96,7 +90,7 @@ pub fn step(
             );
             // UAV -> E_k: w >= tangent of log2(u + c p) at (u_m, p_m) - log2 u_re,k.
             let w = m.var();
-            for wk in &we {
+            for wk in we {
                 let d = qm - wk;
                 let um = d.norm_squared() + h2;
                 let u_re = m.var();
@@ -137,10 +131,7 @@ pub fn step(
             // (concave) S -> E rate at p_m (eq. se_ub), worst eavesdropper; [.]^+ by
             // receiving nothing where the bound is not positive at the current point.
             let um = (qm - ws).norm_squared() + h2;
-            let gain0 = (ctx.g_source * psm / um).ln_1p() / LN2
-                - (0..ctx.k())
-                    .map(|k| (ctx.h_se[k] * psm).ln_1p() / LN2)
-                    .fold(0.0, f64::max);
+            let gain0 = (ctx.g_source * psm / um).ln_1p() / LN2 - ctx.se_rate(psm);
             let r = m.var();
             reward.add_term(r, SLACK_PRESSURE);
             if gain0 > 0.0 {
@@ -170,10 +161,7 @@ pub fn step(
         s_vars.push(sv_out);
         ps_vars.push(ps_out);
         pr_vars.push(pr_out);
-        m.le(forwarded.clone(), prev.clone());
-        let b = m.var();
-        m.eq(Affine::from(b) - (prev + received - forwarded));
-        prev = b.into();
+        causality::add_slot(&mut m, &mut prev, received, forwarded);
     }
     m.le(sum_s, nf);
     m.le(sum_r, nf);

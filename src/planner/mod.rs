@@ -12,6 +12,7 @@
 
 mod algorithm;
 pub mod bench;
+mod causality;
 mod context;
 mod initial;
 mod joint;

@@ -1,6 +1,7 @@
 //! (P1.2.2): source and relay powers for a fixed schedule and trajectory, by SCA on the
 //! eavesdropper terms (eqs. re_ub, se_ub); rates as exponential cones, causality banded.
 
+use super::causality;
 use super::context::Context;
 use crate::conic::{Affine, ConicError, Model, Solver};
 
@@ -104,10 +105,7 @@ pub fn step(
             // Secure bits received, [r_SR - r_SE]^+: where the bound is not positive at the
             // current point the slot receives nothing, keeping the chain feasible (an
             // eavesdropper next to the source).
-            let gain0 = (inp.h_sr[i] * inp.ps[i]).ln_1p() / LN2
-                - (0..k_eve)
-                    .map(|k| (ctx.h_se[k] * inp.ps[i]).ln_1p() / LN2)
-                    .fold(0.0, f64::max);
+            let gain0 = (inp.h_sr[i] * inp.ps[i]).ln_1p() / LN2 - ctx.se_rate(inp.ps[i]);
             if gain0 > 0.0 {
                 let (t_sr, e_se, r) = (m.var(), m.var(), m.var());
                 m.nonneg(t_sr);
@@ -128,10 +126,7 @@ pub fn step(
         }
         ps.push(ps_i);
         pr.push(pr_i);
-        m.le(forwarded.clone(), prev.clone());
-        let b = m.var();
-        m.eq(Affine::from(b) - (prev + received - forwarded));
-        prev = b.into();
+        causality::add_slot(&mut m, &mut prev, received, forwarded);
     }
     // Average budgets (eqs. s_power, r_power), in units of the budget.
     m.le(sum_s, nf);

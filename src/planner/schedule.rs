@@ -1,6 +1,7 @@
 //! (P1.1): the relaxed receive/forward schedule for fixed powers and trajectory, an LP with
 //! information causality in banded relay-buffer form, and the sub-slot rounding.
 
+use super::causality;
 use super::context::{Context, Links};
 use crate::conic::{Affine, ConicError, Model, Solution, Solver};
 
@@ -13,7 +14,6 @@ pub fn solve(solver: &mut Solver, ctx: &Context, links: &Links) -> Result<Vec<f6
     let n = ctx.n();
     let mut m = Model::new();
     let lambda = m.vars(n);
-    let buffer = m.vars(n);
     let mut reward = Affine::zero();
     let mut prev = Affine::constant(ctx.buffer0);
     for i in 0..n {
@@ -28,11 +28,7 @@ pub fn solve(solver: &mut Solver, ctx: &Context, links: &Links) -> Result<Vec<f6
         );
         // forwarded (1 - lambda) rd <= buffer before the slot (eq. casual_c_lambda).
         let forwarded = Affine::constant(rd).plus(lambda[i], -rd);
-        m.le(forwarded.clone(), prev.clone());
-        // b[n] = b[n-1] + lambda recv - (1 - lambda) rd.
-        let next = prev + Affine::term(lambda[i], recv) - forwarded;
-        m.eq(Affine::from(buffer[i]) - next);
-        prev = buffer[i].into();
+        causality::add_slot(&mut m, &mut prev, Affine::term(lambda[i], recv), forwarded);
     }
     m.maximize(reward);
     let sol: Solution = solver.solve(&m)?;

@@ -6,6 +6,7 @@
 //! - c1 ||v||^3 by a second-order and a power cone, c2 / tau and ||a||^2 / tau by rotated
 //!   cones.
 
+use super::causality;
 use super::context::{Context, Iterate, Trajectory};
 use super::kinematics::Kinematics;
 use crate::conic::{Affine, ConicError, Model, Solver};
@@ -34,19 +35,12 @@ pub fn step(
     se_rate: &[f64],
     mu: f64,
 ) -> Result<TrajectoryStep, ConicError> {
-    let s = ctx.scenario;
     let u = ctx.units;
     let n = ctx.n();
     let k_eve = ctx.k();
     let nf = n as f64;
-    let h2 = (s.altitude_m / u.length_m).powi(2);
-    let wd = s.destination_xy_m / u.length_m;
-    let ws = s.source_xy_m / u.length_m;
-    let we: Vec<_> = s
-        .eavesdroppers_xy_m
-        .iter()
-        .map(|w| w / u.length_m)
-        .collect();
+    let g = ctx.scaled();
+    let (h2, wd, ws, we) = (g.h2, g.destination, g.source, &g.eavesdroppers);
     let mut m = Model::new();
     let kin = Kinematics::add(&mut m, ctx);
     let mut reward = Affine::zero();
@@ -83,7 +77,7 @@ pub fn step(
         let y1 = m.var();
         let c_re = (ctx.g_relay * pr).max(MIN_SNR);
         m.exp_cone(Affine::term(w, -LN2), 1.0, y1);
-        for wk in &we {
+        for wk in we {
             let u_re = m.var();
             let (y2, z1, z2) = (m.var(), m.var(), m.var());
             let d = qm - wk;
@@ -113,7 +107,6 @@ pub fn step(
         let a_sr = (c_sr / um).ln_1p() / LN2;
         let b_sr = c_sr / (um * (um + c_sr) * LN2);
         let forwarded = Affine::term(sv, 1.0 - l);
-        m.le(forwarded.clone(), prev.clone());
         // [.]^+ as in (P1.2.2): a slot whose bound is not positive receives nothing.
         let clip = a_sr - se_rate[i] <= 0.0;
         let r = m.var();
@@ -125,9 +118,7 @@ pub fn step(
         m.le(r, if clip { 0.0 } else { LOOSE });
         reward.add_term(r, SLACK_PRESSURE);
         let received = Affine::term(r, l);
-        let b = m.var();
-        m.eq(Affine::from(b) - (prev + received - forwarded));
-        prev = b.into();
+        causality::add_slot(&mut m, &mut prev, received, forwarded);
     }
     add_propulsion(&mut m, ctx, &kin, cur, mu, &mut reward);
     m.maximize(reward);
