@@ -81,6 +81,7 @@ REQUIREMENTS=(
   cmake
   numpy
   pytest
+  rosbags
 )
 
 # --- 0. prerequisites ------------------------------------------------------------------------
@@ -122,7 +123,7 @@ T2=$(now)
 STAMP=$VENV/.relay_planner_requirements
 want_stamp=$(printf '%s\n' "python=$("$VPY" -c 'import sys; print(sys.version)')" "${REQUIREMENTS[@]}")
 if [ "${RELAY_PLANNER_FORCE_PIP:-0}" != 1 ] && [ -f "$STAMP" ] && [ "$(cat "$STAMP")" = "$want_stamp" ] \
-  && "$VPY" -c 'import rclpy, rosidl_generator_py, rosidl_adapter, ament_package, catkin_pkg, numpy, pytest, geometry_msgs.msg, rmw_fastrtps_cpp' 2>/dev/null \
+  && "$VPY" -c 'import rclpy, rosidl_generator_py, rosidl_adapter, ament_package, catkin_pkg, numpy, pytest, rosbags, geometry_msgs.msg, rmw_fastrtps_cpp' 2>/dev/null \
   && [ -x "$VENV/bin/cmake" ]; then
   log "pip: requirements already installed (stamp $STAMP; RELAY_PLANNER_FORCE_PIP=1 to reinstall)"
 else

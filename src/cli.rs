@@ -14,6 +14,35 @@ use crate::params::{load_scenario, set_parameter, to_yaml, ParamValue, ParamsErr
 use crate::planner::{plan, Design, PlanError, PlanOutcome};
 use crate::plot::{power_sweep_svg, SweepRow};
 
+/// `println!` for command output: a closed stdout (e.g. `| head`) ends the program quietly
+/// instead of panicking.
+macro_rules! outln {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        if let Err(e) = writeln!(std::io::stdout().lock(), $($arg)*) {
+            if e.kind() == std::io::ErrorKind::BrokenPipe {
+                std::process::exit(0);
+            }
+            eprintln!("error: writing to stdout: {e}");
+            std::process::exit(1);
+        }
+    }};
+}
+
+/// `print!` counterpart of [`outln!`].
+macro_rules! out {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        if let Err(e) = write!(std::io::stdout().lock(), $($arg)*) {
+            if e.kind() == std::io::ErrorKind::BrokenPipe {
+                std::process::exit(0);
+            }
+            eprintln!("error: writing to stdout: {e}");
+            std::process::exit(1);
+        }
+    }};
+}
+
 /// The paper's Table (NOTES.md): T, proposed, DCF/wo, SF/w in kbit/J.
 pub const PAPER_TABLE: [(f64, f64, f64, f64); 8] = [
     (100.0, 12.27, 5.52, 3.87),
@@ -52,6 +81,68 @@ enum Command {
     Bench(BenchArgs),
     /// Print the effective parameters as a ROS 2 parameter file.
     Params(ScenarioArgs),
+    /// Replay a rosbag2 bag (MCAP or SQLite3) through the planner; write what the node
+    /// would publish to an MCAP bag.
+    Replay(ReplayArgs),
+    /// Write a scripted input bag (e.g. a walking eavesdropper) for demos and tests.
+    MakeBag(MakeBagArgs),
+}
+
+#[derive(Debug, Args)]
+struct ReplayArgs {
+    /// Input bag: a folder with metadata.yaml, or a single .mcap or .db3 file.
+    input: PathBuf,
+    /// Output bag folder (must not exist; written as OUT.partial, then renamed).
+    #[arg(long, short, value_name = "OUT")]
+    output: Option<PathBuf>,
+    /// ROS 2 parameter file (default: the paper's scenario).
+    #[arg(long, value_name = "FILE")]
+    params: Option<PathBuf>,
+    /// Map bag topic names onto the node's: FROM:=TO (repeatable).
+    #[arg(long, value_name = "FROM:=TO", num_args = 1..)]
+    topics_remap: Vec<String>,
+    /// Also write every output message as JSON to FILE.
+    #[arg(long, value_name = "FILE")]
+    dump_json: Option<PathBuf>,
+    /// Print the planner's info lines too.
+    #[arg(long)]
+    verbose: bool,
+}
+
+#[derive(Debug, Args)]
+struct MakeBagArgs {
+    /// Output bag folder (must not exist).
+    output: PathBuf,
+    /// Storage of the bag.
+    #[arg(long, value_enum, default_value = "mcap")]
+    storage: crate::bag::writer::Storage,
+    /// What the bag scripts.
+    #[arg(long, value_enum, default_value = "walking-eavesdropper")]
+    scenario: crate::bag::make::ScriptKind,
+    /// ROS 2 parameter file giving S, D and the eavesdroppers' start (default: the paper's).
+    #[arg(long, value_name = "FILE")]
+    params: Option<PathBuf>,
+    /// Bag length, s.
+    #[arg(long, default_value_t = 20.0)]
+    duration_s: f64,
+    /// Position messages per second per topic.
+    #[arg(long, default_value_t = 1.0)]
+    rate_hz: f64,
+    /// /clock messages per second (0: none; log time is the clock).
+    #[arg(long, default_value_t = 10.0)]
+    clock_hz: f64,
+    /// Walking speed of the eavesdroppers, m/s.
+    #[arg(long, default_value_t = 5.0)]
+    speed_mps: f64,
+    /// Bag time of the first message, s.
+    #[arg(long, default_value_t = 1000.0)]
+    start_time_s: f64,
+    /// rosbag2 zstd compression.
+    #[arg(long, value_enum, default_value = "none")]
+    compression: crate::bag::writer::Compression,
+    /// MCAP chunk compression.
+    #[arg(long, value_enum, default_value = "zstd")]
+    chunk_compression: crate::bag::writer::ChunkCompression,
 }
 
 #[derive(Debug, Args, Clone)]
@@ -190,8 +281,10 @@ fn run(command: Command) -> Result<(), CliError> {
         Command::Table(a) => cmd_table(a),
         Command::SweepPower(a) => cmd_sweep(a),
         Command::Bench(a) => cmd_bench(a),
+        Command::Replay(a) => cmd_replay(a),
+        Command::MakeBag(a) => cmd_make_bag(a),
         Command::Params(a) => {
-            print!("{}", to_yaml(&scenario(&a)?, crate::params::NODE_NAME));
+            out!("{}", to_yaml(&scenario(&a)?, crate::params::NODE_NAME));
             Ok(())
         }
     }
@@ -245,15 +338,15 @@ fn cmd_plan(a: PlanArgs) -> Result<(), CliError> {
         write_outputs(dir, &report, &s, &out.plan, &out.evaluation)?;
     }
     if a.json {
-        println!(
+        outln!(
             "{}",
             serde_json::to_string(&report).map_err(|e| CliError::Other(e.to_string()))?
         );
     } else {
-        print!("{}", human_summary(&report));
-        println!("start:       {}", out.start);
+        out!("{}", human_summary(&report));
+        outln!("start:       {}", out.start);
         if let Some(dir) = &a.out {
-            println!(
+            outln!(
                 "wrote:       {}/{{plan.json,plan.csv,trajectory.svg,causality.svg}}",
                 dir.display()
             );
@@ -326,16 +419,21 @@ fn cmd_table(a: TableArgs) -> Result<(), CliError> {
     bar.finish_and_clear();
     if a.json {
         let v = serde_json::json!({ "rows": rows });
-        println!("{v}");
+        outln!("{v}");
     } else {
-        println!("SEE, kbit/J (ours | paper)");
-        println!(
+        outln!("SEE, kbit/J (ours | paper)");
+        outln!(
             "{:>6} {:>17} {:>15} {:>15} {:>8} {:>6}",
-            "T (s)", "proposed", "DCF/wo", "SF/w", "time(s)", "iters"
+            "T (s)",
+            "proposed",
+            "DCF/wo",
+            "SF/w",
+            "time(s)",
+            "iters"
         );
         let p = |x: Option<f64>| x.map_or("-".to_string(), |v| format!("{v:.2}"));
         for r in &rows {
-            println!(
+            outln!(
                 "{:>6} {:>8.2} | {:>6} {:>6.2} | {:>6} {:>6.2} | {:>6} {:>8.2} {:>6}",
                 r.horizon_s,
                 r.proposed_kbits_per_joule,
@@ -377,22 +475,25 @@ fn cmd_sweep(a: SweepArgs) -> Result<(), CliError> {
     }
     bar.finish_and_clear();
     if a.json {
-        println!(
+        outln!(
             "{}",
             serde_json::to_string(&rows).map_err(|e| CliError::Other(e.to_string()))?
         );
     } else {
-        println!(
+        outln!(
             "SEE (kbit/J) vs source power budget, T = {} s",
             base.horizon_s
         );
-        println!(
+        outln!(
             "{:>10} {:>10} {:>10} {:>10}",
-            "P_s (dBm)", "proposed", "DCF/wo", "SF/w"
+            "P_s (dBm)",
+            "proposed",
+            "DCF/wo",
+            "SF/w"
         );
         for r in &rows {
             let v: Vec<String> = r.series.iter().map(|(_, x)| format!("{x:>10.3}")).collect();
-            println!("{:>10} {}", r.source_power_avg_dbm, v.join(" "));
+            outln!("{:>10} {}", r.source_power_avg_dbm, v.join(" "));
         }
     }
     if let Some(dir) = &a.out {
@@ -430,10 +531,15 @@ fn cmd_bench(a: BenchArgs) -> Result<(), CliError> {
         );
     }
     let repeats = a.repeats.max(1);
-    println!("cold plans (proposed design, converged to tolerance), median of {repeats}:");
-    println!(
+    outln!("cold plans (proposed design, converged to tolerance), median of {repeats}:");
+    outln!(
         "{:>6} {:>6} {:>10} {:>8} {:>14} {:>12}",
-        "T (s)", "N", "time (s)", "iters", "s/iteration", "SEE kbit/J"
+        "T (s)",
+        "N",
+        "time (s)",
+        "iters",
+        "s/iteration",
+        "SEE kbit/J"
     );
     for &t in &a.horizons {
         let s = with_horizon(&Scenario::paper(), t)?;
@@ -446,7 +552,7 @@ fn cmd_bench(a: BenchArgs) -> Result<(), CliError> {
         }
         let Some(out) = last else { continue };
         let med = median(times);
-        println!(
+        outln!(
             "{:>6} {:>6} {:>10.3} {:>8} {:>14.4} {:>12.3}",
             t,
             s.slots(),
@@ -456,10 +562,15 @@ fn cmd_bench(a: BenchArgs) -> Result<(), CliError> {
             out.evaluation.see_bits_per_joule / 1e3
         );
     }
-    println!("\nsubproblem solves at the initial point (double circle), median of {repeats}:");
-    println!(
+    outln!("\nsubproblem solves at the initial point (double circle), median of {repeats}:");
+    outln!(
         "{:>6} {:>6} {:>14} {:>14} {:>16} {:>12}",
-        "T (s)", "N", "schedule (s)", "power (s)", "trajectory (s)", "joint (s)"
+        "T (s)",
+        "N",
+        "schedule (s)",
+        "power (s)",
+        "trajectory (s)",
+        "joint (s)"
     );
     for t in [100.0, 200.0, 300.0, 450.0] {
         let s = with_horizon(&Scenario::paper(), t)?;
@@ -474,7 +585,7 @@ fn cmd_bench(a: BenchArgs) -> Result<(), CliError> {
             rows.push(r);
         }
         let col = |k: usize| median(rows.iter().map(|r| r[k]).collect());
-        println!(
+        outln!(
             "{:>6} {:>6} {:>14.4} {:>14.4} {:>16.4} {:>12.4}",
             t,
             s.slots(),
@@ -484,5 +595,62 @@ fn cmd_bench(a: BenchArgs) -> Result<(), CliError> {
             col(3)
         );
     }
+    Ok(())
+}
+
+fn bag_error(e: crate::bag::BagError) -> CliError {
+    CliError::Other(e.to_string())
+}
+
+fn cmd_replay(a: ReplayArgs) -> Result<(), CliError> {
+    let scenario = match &a.params {
+        Some(p) => load_scenario(p)?,
+        None => Scenario::paper(),
+    };
+    let remaps = a
+        .topics_remap
+        .iter()
+        .map(|r| crate::bag::replay::parse_remap(r))
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(bag_error)?;
+    let output = a.output.clone().unwrap_or_else(|| {
+        let name = a.input.file_stem().unwrap_or_default().to_string_lossy();
+        a.input.with_file_name(format!("{name}_replay"))
+    });
+    let summary = crate::bag::replay(&crate::bag::ReplayOptions {
+        input: a.input,
+        output,
+        scenario,
+        remaps,
+        dump_json: a.dump_json,
+        verbose: a.verbose,
+    })
+    .map_err(bag_error)?;
+    for (topic, n) in &summary.skipped {
+        eprintln!("warning: skipped unknown topic {topic} ({n} messages)");
+    }
+    eprintln!("{summary}");
+    Ok(())
+}
+
+fn cmd_make_bag(a: MakeBagArgs) -> Result<(), CliError> {
+    let scenario = match &a.params {
+        Some(p) => load_scenario(p)?,
+        None => Scenario::paper(),
+    };
+    let mut o = crate::bag::make::MakeOptions::new(&a.output, scenario);
+    o.writer = crate::bag::writer::WriterOptions {
+        storage: a.storage,
+        compression: a.compression,
+        chunk_compression: a.chunk_compression,
+    };
+    o.kind = a.scenario;
+    o.duration_s = a.duration_s;
+    o.rate_hz = a.rate_hz;
+    o.clock_hz = a.clock_hz;
+    o.speed_mps = a.speed_mps;
+    o.start_time_s = a.start_time_s;
+    let n = crate::bag::make::make_bag(&o).map_err(bag_error)?;
+    eprintln!("wrote {} ({n} messages)", a.output.display());
     Ok(())
 }

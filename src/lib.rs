@@ -4,6 +4,7 @@
 //! [`conic`] a small modelling layer over Clarabel, [`planner`] the paper's Algorithm 1,
 //! [`params`] the ROS 2 parameter files, [`output`] and [`plot`] the CLI's artefacts.
 
+pub mod bag;
 pub mod cli;
 pub mod conic;
 pub mod engine;

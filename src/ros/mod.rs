@@ -15,6 +15,7 @@
 //! scenario before it is accepted, and a planning parameter triggers a replan.
 
 mod markers;
+pub mod outputs;
 
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
@@ -32,17 +33,16 @@ use tokio::sync::mpsc;
 
 use crate::engine::{self, Engine, EngineConfig, Input, Level, Output, SolveRequest};
 use crate::model::Scenario;
-use crate::msgs::builtin_interfaces::Time;
-use crate::msgs::diagnostic_msgs::{DiagnosticArray, DiagnosticStatus, KeyValue};
-use crate::msgs::geometry_msgs::{Point, PointStamped, PoseArray, Vector3};
+use crate::msgs::diagnostic_msgs::DiagnosticArray;
+use crate::msgs::geometry_msgs::{PointStamped, PoseArray};
 use crate::msgs::nav_msgs::{Odometry, Path};
 use crate::msgs::rosgraph_msgs::Clock;
-use crate::msgs::std_msgs::Header;
 use crate::msgs::std_srvs::{TriggerRequest, TriggerResponse};
 use crate::msgs::visualization_msgs::MarkerArray;
-use crate::msgs::{plan_message, PlanMeta, RelayPlan, SlotSetpoint};
+use crate::msgs::{RelayPlan, SlotSetpoint};
 use crate::params::{self, ParamValue};
 use crate::ros_args::{self, Parsed};
+use outputs::OutMessage;
 
 /// Why the node could not run.
 #[derive(Debug, Error)]
@@ -454,100 +454,16 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
     Ok(())
 }
 
-fn time(s: f64) -> Time {
-    Time::from_secs_f64(s)
-}
-
 fn publish(out: &Outputs, engine: &Engine, o: Output, frame_id: &str, now_s: f64) {
-    let stamp = time(now_s);
-    let header = Header {
-        stamp,
-        frame_id: frame_id.to_string(),
-    };
-    match o {
-        Output::Plan {
-            plan,
-            mission_start_s,
-        } => {
-            let meta = PlanMeta {
-                plan_id: plan.plan_id,
-                first_slot: plan.first_slot,
-                stamp,
-                frame_id,
-                mission_start: time(mission_start_s),
-                slot_s: plan.scenario.slot_s,
-                altitude_m: plan.scenario.altitude_m,
-                iterations: plan.iterations,
-                solve_time_s: plan.solve_time_s,
-                trigger: &plan.trigger,
-                status: &plan.status,
-            };
-            let msg = plan_message(&plan.plan, &plan.evaluation, &meta);
-            let _ = out.plan.publish(msg);
-            let _ = out.path.publish(markers::path(&plan, &header));
-            let _ = out.markers.publish(markers::markers(&plan, &header));
+    let current = engine.current().map_or(0, |c| c.plan_id);
+    for m in outputs::messages(&o, current, frame_id, now_s) {
+        // Publishing is best effort, as before: a failed write is not fatal.
+        match m {
+            OutMessage::Plan(msg) => drop(out.plan.publish(msg)),
+            OutMessage::Setpoint(msg) => drop(out.setpoint.publish(msg)),
+            OutMessage::Path(msg) => drop(out.path.publish(msg)),
+            OutMessage::Markers(msg) => drop(out.markers.publish(msg)),
+            OutMessage::Diagnostics(msg) => drop(out.diagnostics.publish(msg)),
         }
-        Output::Setpoint(sp) => {
-            let msg = SlotSetpoint {
-                header: Header {
-                    stamp: time(sp.stamp_s),
-                    frame_id: frame_id.to_string(),
-                },
-                plan_id: sp.plan_id,
-                slot: sp.slot,
-                position: Point {
-                    x: sp.position_m.x,
-                    y: sp.position_m.y,
-                    z: sp.altitude_m,
-                },
-                velocity: Vector3 {
-                    x: sp.velocity_mps.x,
-                    y: sp.velocity_mps.y,
-                    z: 0.0,
-                },
-                acceleration: Vector3 {
-                    x: sp.acceleration_mps2.x,
-                    y: sp.acceleration_mps2.y,
-                    z: 0.0,
-                },
-                source_power_w: sp.source_power_w,
-                relay_power_w: sp.relay_power_w,
-                receive_fraction: sp.receive_fraction,
-            };
-            let _ = out.setpoint.publish(msg);
-        }
-        Output::Diagnostics(d) => {
-            let level = if d.solver_status == "ok" || d.solver_status == "starting" {
-                DiagnosticStatus::OK
-            } else {
-                DiagnosticStatus::WARN
-            };
-            let kv = |k: &str, v: String| KeyValue {
-                key: k.to_string(),
-                value: v,
-            };
-            let status = DiagnosticStatus {
-                level,
-                name: "relay_planner: planner".into(),
-                message: d.solver_status.clone(),
-                hardware_id: String::new(),
-                values: vec![
-                    kv("last_solve_time_s", format!("{:.3}", d.last_solve_time_s)),
-                    kv("see_bits_per_joule", format!("{:.1}", d.see_bits_per_joule)),
-                    kv("inputs_rejected", d.inputs_rejected.to_string()),
-                    kv("plans_published", d.plans_published.to_string()),
-                    kv("mission_complete", d.mission_complete.to_string()),
-                    kv(
-                        "current_plan_id",
-                        engine.current().map_or(0, |c| c.plan_id).to_string(),
-                    ),
-                ],
-            };
-            let _ = out.diagnostics.publish(DiagnosticArray {
-                header,
-                status: vec![status],
-            });
-        }
-        Output::SolveRequested(_) | Output::Log(..) | Output::MissionComplete => {}
     }
 }

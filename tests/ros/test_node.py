@@ -320,3 +320,34 @@ def test_largest_plan_crosses_the_wire(ros):
         assert check_plan(plan) == []
     finally:
         node.stop()
+
+
+def test_replay_and_live_node_make_the_same_plans(ros, planner, tmp_path):
+    """The same inputs through the live node and through `relay_planner replay` (one engine,
+    two doors) give the same plans. Live, the start-up plan is the node's first plan; the
+    replayed bag holds the same scenario with nothing moving."""
+    _, plans = planner
+    live = min(plans, key=lambda p: p.plan_id)
+    assert live.trigger == "startup"
+    params = tmp_path / "params.yaml"
+    params.write_text(SHORT.format(horizon=60.0, iterations=30))
+    bag = tmp_path / "in"
+    subprocess.run([BIN, "make-bag", str(bag), "--scenario", "static", "--params", str(params),
+                    "--duration-s", "5"], check=True, capture_output=True, timeout=120)
+    dump = tmp_path / "dump.json"
+    subprocess.run([BIN, "replay", str(bag), "--output", str(tmp_path / "out"), "--params", str(params),
+                    "--dump-json", str(dump)], check=True, capture_output=True, timeout=300)
+    import json
+
+    replayed = [d["message"] for d in json.loads(dump.read_text()) if d["topic"] == "/relay/plan"]
+    assert replayed, "replay made no plan"
+    first = replayed[0]
+    assert first["trigger"] == "startup" and first["first_slot"] == live.first_slot
+    assert len(first["slots"]) == len(live.slots)
+    assert abs(first["see_bits_per_joule"] - live.see_bits_per_joule) < 1e-9 * live.see_bits_per_joule
+    for got, exp in zip(live.slots, first["slots"], strict=True):
+        assert got.slot == exp["slot"]
+        for a, b in ((got.position.x, exp["position"]["x"]), (got.position.y, exp["position"]["y"]),
+                     (got.velocity.x, exp["velocity"]["x"]), (got.source_power_w, exp["source_power_w"]),
+                     (got.relay_power_w, exp["relay_power_w"]), (got.receive_fraction, exp["receive_fraction"])):
+            assert a == b, (got.slot, a, b)

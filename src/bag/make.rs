@@ -1,0 +1,146 @@
+//! Scripted input bags: S and D where the scenario puts them, eavesdroppers that walk (or
+//! stand), and `/clock`, for demos, tests and throughput figures.
+
+use std::path::{Path, PathBuf};
+
+use nalgebra::Vector2;
+
+use super::error::BagError;
+use super::replay::{CLOCK, DESTINATION, EAVESDROPPERS, SOURCE};
+use super::writer::{BagWriter, Qos, WriterOptions};
+use crate::model::Scenario;
+use crate::msgs::builtin_interfaces::Time;
+use crate::msgs::geometry_msgs::{Point, PointStamped, Pose, PoseArray, Quaternion};
+use crate::msgs::rosgraph_msgs::Clock;
+use crate::msgs::std_msgs::Header;
+use crate::msgs::RosMessage;
+
+/// What the bag scripts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum ScriptKind {
+    /// Every eavesdropper walks along +x at `speed_mps`.
+    WalkingEavesdropper,
+    /// Nothing moves (many inputs, no replan: a throughput figure).
+    Static,
+}
+
+/// How to make the bag.
+#[derive(Debug, Clone)]
+pub struct MakeOptions {
+    pub output: PathBuf,
+    pub writer: WriterOptions,
+    pub kind: ScriptKind,
+    /// Positions of S, D and the eavesdroppers at the start.
+    pub scenario: Scenario,
+    /// Bag length, s.
+    pub duration_s: f64,
+    /// Position messages per second (each topic).
+    pub rate_hz: f64,
+    /// `/clock` messages per second (0: no `/clock`, log time is the clock).
+    pub clock_hz: f64,
+    /// Walking speed, m/s.
+    pub speed_mps: f64,
+    /// Bag time of the first message, s.
+    pub start_time_s: f64,
+}
+
+impl MakeOptions {
+    /// A walking eavesdropper for `scenario`: 20 s, 1 Hz positions, 10 Hz clock, 5 m/s.
+    pub fn new(output: &Path, scenario: Scenario) -> Self {
+        MakeOptions {
+            output: output.to_path_buf(),
+            writer: WriterOptions::default(),
+            kind: ScriptKind::WalkingEavesdropper,
+            scenario,
+            duration_s: 20.0,
+            rate_hz: 1.0,
+            clock_hz: 10.0,
+            speed_mps: 5.0,
+            start_time_s: 1000.0,
+        }
+    }
+}
+
+fn point(p: Vector2<f64>) -> Point {
+    Point {
+        x: p.x,
+        y: p.y,
+        z: 0.0,
+    }
+}
+
+/// Writes the bag; returns the number of messages.
+pub fn make_bag(o: &MakeOptions) -> Result<u64, BagError> {
+    if !(o.rate_hz > 0.0 && o.duration_s >= 0.0 && o.clock_hz >= 0.0) {
+        return Err(BagError::Other(format!(
+            "make-bag: rate_hz must be > 0, duration_s and clock_hz >= 0 (got {}, {}, {})",
+            o.rate_hz, o.duration_s, o.clock_hz
+        )));
+    }
+    let frame = o.scenario.frame_id.clone();
+    let mut w = BagWriter::create(&o.output, o.writer)?;
+    if o.clock_hz > 0.0 {
+        w.add_topic(CLOCK, Clock::TYPE_NAME, Qos::VOLATILE)?;
+    }
+    w.add_topic(SOURCE, PointStamped::TYPE_NAME, Qos::VOLATILE)?;
+    w.add_topic(DESTINATION, PointStamped::TYPE_NAME, Qos::VOLATILE)?;
+    w.add_topic(EAVESDROPPERS, PoseArray::TYPE_NAME, Qos::VOLATILE)?;
+    // (time, order within a time, topic): clock first so inputs see the new time.
+    let mut times: Vec<(u64, u8)> = Vec::new();
+    let steps = |hz: f64| (o.duration_s * hz).floor() as u64;
+    if o.clock_hz > 0.0 {
+        times.extend(
+            (0..=steps(o.clock_hz)).map(|k| (ns(o.start_time_s + k as f64 / o.clock_hz), 0)),
+        );
+    }
+    times.extend((0..=steps(o.rate_hz)).map(|k| (ns(o.start_time_s + k as f64 / o.rate_hz), 1)));
+    times.sort_unstable();
+    for (t, what) in times {
+        let header = Header::new(Time::from_nanos(t as i64), frame.clone());
+        if what == 0 {
+            w.write(
+                CLOCK,
+                t,
+                &Clock {
+                    clock: Time::from_nanos(t as i64),
+                },
+            )?;
+            continue;
+        }
+        let elapsed = t.saturating_sub(ns(o.start_time_s)) as f64 * 1e-9;
+        let walk = match o.kind {
+            ScriptKind::WalkingEavesdropper => Vector2::new(o.speed_mps * elapsed, 0.0),
+            ScriptKind::Static => Vector2::zeros(),
+        };
+        for (topic, p) in [
+            (SOURCE, o.scenario.source_xy_m),
+            (DESTINATION, o.scenario.destination_xy_m),
+        ] {
+            w.write(
+                topic,
+                t,
+                &PointStamped {
+                    header: header.clone(),
+                    point: point(p),
+                },
+            )?;
+        }
+        let poses = o
+            .scenario
+            .eavesdroppers_xy_m
+            .iter()
+            .map(|e| Pose {
+                position: point(e + walk),
+                orientation: Quaternion::IDENTITY,
+            })
+            .collect();
+        w.write(EAVESDROPPERS, t, &PoseArray { header, poses })?;
+    }
+    let n = w.message_count();
+    w.finish()?;
+    Ok(n)
+}
+
+fn ns(t: f64) -> u64 {
+    (t * 1e9).round().max(0.0) as u64
+}

@@ -1,0 +1,42 @@
+//! Offline rosbag2 replay: the same [`crate::engine`] the node runs, driven by a bag.
+//!
+//! - [`reader`] opens a bag (a folder with `metadata.yaml`, or a single `.mcap` / `.db3`
+//!   file) in either storage ([`reader_mcap`], [`reader_sqlite`]), with rosbag2's zstd
+//!   file or message compression and MCAP's lz4 / zstd chunks.
+//! - [`writer`] writes rosbag2 bags as Jazzy does (MCAP, or SQLite3 for inputs).
+//! - [`replay`] feeds the messages to the engine in log-time order on the bag's clock, runs
+//!   solves inline (so outputs never depend on wall time) and records what the node would
+//!   publish.
+//! - [`make`] writes scripted input bags (a walking eavesdropper, static positions).
+
+pub mod error;
+pub mod make;
+pub mod metadata;
+pub mod reader;
+pub mod reader_mcap;
+pub mod reader_sqlite;
+pub mod replay;
+pub mod writer;
+
+pub use error::BagError;
+pub use reader::{open, Bag};
+pub use replay::{replay, ReplayOptions, ReplaySummary};
+pub use writer::{BagWriter, Qos, Storage};
+
+/// One topic of a bag.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct TopicInfo {
+    pub name: String,
+    /// `pkg/msg/Type`.
+    pub type_name: String,
+    /// `cdr` for ROS 2 bags.
+    pub serialization_format: String,
+}
+
+/// One stored message (CDR with its 4-byte encapsulation header).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct RawMessage {
+    pub topic: String,
+    pub log_time_ns: u64,
+    pub data: Vec<u8>,
+}

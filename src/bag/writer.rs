@@ -1,0 +1,462 @@
+//! Writing rosbag2 bags as Jazzy does: a folder with `metadata.yaml` (version 9) and one
+//! storage file, MCAP (profile `ros2`, `ros2msg` schemas, `cdr` messages with the 4-byte
+//! header, `offered_qos_profiles` channel metadata) or SQLite3 (Jazzy's schema 4).
+//!
+//! The folder is written as `OUT.partial/` and renamed to `OUT` by [`BagWriter::finish`], so
+//! an interrupted write never leaves a bag that looks complete.
+
+use std::collections::BTreeMap;
+use std::fs::File;
+use std::io::BufWriter;
+use std::path::{Path, PathBuf};
+
+use rusqlite::Connection;
+
+use super::error::{io, BagError};
+use super::metadata::{self, BagInfo, FileInfo, StartingTime, TopicMetadata, TopicWithCount};
+use crate::msgs::{full_definition, RosMessage};
+
+/// Storage plugin of a bag.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Storage {
+    Mcap,
+    Sqlite3,
+}
+
+impl Storage {
+    /// rosbag2's `storage_identifier`.
+    pub fn identifier(self) -> &'static str {
+        match self {
+            Storage::Mcap => "mcap",
+            Storage::Sqlite3 => "sqlite3",
+        }
+    }
+
+    fn extension(self) -> &'static str {
+        match self {
+            Storage::Mcap => "mcap",
+            Storage::Sqlite3 => "db3",
+        }
+    }
+}
+
+/// rosbag2 compression (format zstd) of a written bag.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
+pub enum Compression {
+    /// No rosbag2 compression (MCAP chunks may still be compressed).
+    #[default]
+    None,
+    /// The storage file is compressed whole (`bag_0.mcap.zstd`).
+    File,
+    /// Every message is compressed.
+    Message,
+}
+
+/// MCAP chunk compression.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
+pub enum ChunkCompression {
+    None,
+    Lz4,
+    #[default]
+    Zstd,
+}
+
+/// The QoS a topic was offered with (the part rosbag2 replays).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Qos {
+    pub reliable: bool,
+    pub transient_local: bool,
+    pub depth: u32,
+}
+
+impl Qos {
+    /// Reliable, transient local, depth 1: the latched plan, path and markers.
+    pub const LATCHED: Qos = Qos {
+        reliable: true,
+        transient_local: true,
+        depth: 1,
+    };
+    /// Reliable, volatile, depth 10.
+    pub const VOLATILE: Qos = Qos {
+        reliable: true,
+        transient_local: false,
+        depth: 10,
+    };
+
+    /// The one-profile YAML list rosbag2 stores (policies spelled as Jazzy does).
+    pub fn yaml(&self) -> String {
+        let infinite = "\n    sec: 9223372036\n    nsec: 854775807";
+        format!(
+            "- history: keep_last\n  depth: {}\n  reliability: {}\n  durability: {}\n  \
+             deadline:{infinite}\n  lifespan:{infinite}\n  liveliness: automatic\n  \
+             liveliness_lease_duration:{infinite}\n  avoid_ros_namespace_conventions: false\n",
+            self.depth,
+            if self.reliable {
+                "reliable"
+            } else {
+                "best_effort"
+            },
+            if self.transient_local {
+                "transient_local"
+            } else {
+                "volatile"
+            },
+        )
+    }
+}
+
+/// How to write a bag.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct WriterOptions {
+    pub storage: Storage,
+    pub compression: Compression,
+    pub chunk_compression: ChunkCompression,
+}
+
+impl Default for WriterOptions {
+    fn default() -> Self {
+        WriterOptions {
+            storage: Storage::Mcap,
+            compression: Compression::None,
+            chunk_compression: ChunkCompression::Zstd,
+        }
+    }
+}
+
+enum Backend {
+    Mcap(Box<mcap::Writer<BufWriter<File>>>),
+    Sqlite(Connection),
+}
+
+struct Topic {
+    name: String,
+    type_name: String,
+    qos: Qos,
+    /// MCAP channel id or SQLite topic id.
+    id: u16,
+    count: u64,
+}
+
+/// A rosbag2 bag being written.
+pub struct BagWriter {
+    out: PathBuf,
+    partial: PathBuf,
+    file: PathBuf,
+    options: WriterOptions,
+    backend: Backend,
+    topics: Vec<Topic>,
+    bounds: Option<(u64, u64)>,
+}
+
+/// `OUT.partial`, where `OUT` is written until it is complete.
+pub fn partial_path(out: &Path) -> PathBuf {
+    let mut name = out.file_name().unwrap_or_default().to_os_string();
+    name.push(".partial");
+    out.with_file_name(name)
+}
+
+impl BagWriter {
+    /// Starts the bag `out` (which must not exist) in `out.partial/`.
+    pub fn create(out: &Path, options: WriterOptions) -> Result<Self, BagError> {
+        if out.exists() {
+            return Err(BagError::Exists {
+                path: out.to_path_buf(),
+            });
+        }
+        let partial = partial_path(out);
+        if partial.exists() {
+            std::fs::remove_dir_all(&partial).map_err(io(&partial))?;
+        }
+        std::fs::create_dir_all(&partial).map_err(io(&partial))?;
+        let stem = out
+            .file_name()
+            .and_then(|n| n.to_str())
+            .filter(|n| !n.is_empty())
+            .unwrap_or("bag");
+        let file = partial.join(format!("{stem}_0.{}", options.storage.extension()));
+        let backend = match options.storage {
+            Storage::Mcap => {
+                let f = File::create(&file).map_err(io(&file))?;
+                let compression = match options.chunk_compression {
+                    ChunkCompression::None => None,
+                    ChunkCompression::Lz4 => Some(mcap::Compression::Lz4),
+                    ChunkCompression::Zstd => Some(mcap::Compression::Zstd),
+                };
+                let w = mcap::WriteOptions::new()
+                    .profile("ros2")
+                    .library("relay_planner")
+                    .compression(compression)
+                    .compression_threads(0)
+                    .create(BufWriter::new(f))
+                    .map_err(|source| BagError::McapWrite {
+                        path: file.clone(),
+                        source,
+                    })?;
+                Backend::Mcap(Box::new(w))
+            }
+            Storage::Sqlite3 => {
+                let sql = |source| BagError::Sqlite {
+                    path: file.clone(),
+                    source,
+                };
+                let db = Connection::open(&file).map_err(sql)?;
+                db.execute_batch(SQLITE_SCHEMA).map_err(sql)?;
+                Backend::Sqlite(db)
+            }
+        };
+        Ok(BagWriter {
+            out: out.to_path_buf(),
+            partial,
+            file,
+            options,
+            backend,
+            topics: Vec::new(),
+            bounds: None,
+        })
+    }
+
+    /// Where the bag is written until [`Self::finish`].
+    pub fn partial(&self) -> &Path {
+        &self.partial
+    }
+
+    /// Adds a topic of a registered message type (its schema from
+    /// [`crate::msgs::full_definition`]).
+    pub fn add_topic(&mut self, name: &str, type_name: &str, qos: Qos) -> Result<(), BagError> {
+        if self.topics.iter().any(|t| t.name == name) {
+            return Ok(());
+        }
+        let definition = full_definition(type_name).ok_or_else(|| {
+            BagError::Other(format!(
+                "topic {name}: no message definition for {type_name}"
+            ))
+        })?;
+        let qos_yaml = qos.yaml();
+        let id = match &mut self.backend {
+            Backend::Mcap(w) => {
+                let err = |source| BagError::McapWrite {
+                    path: self.file.clone(),
+                    source,
+                };
+                let schema = w
+                    .add_schema(type_name, "ros2msg", definition.as_bytes())
+                    .map_err(err)?;
+                let meta = BTreeMap::from([("offered_qos_profiles".to_string(), qos_yaml)]);
+                w.add_channel(schema, name, "cdr", &meta).map_err(err)?
+            }
+            Backend::Sqlite(db) => {
+                let id = self.topics.len() as u16 + 1;
+                let sql = |source| BagError::Sqlite {
+                    path: self.file.clone(),
+                    source,
+                };
+                db.execute(
+                    "INSERT INTO topics VALUES (?1, ?2, ?3, 'cdr', ?4, '')",
+                    rusqlite::params![id, name, type_name, qos_yaml],
+                )
+                .map_err(sql)?;
+                db.execute(
+                    "INSERT INTO message_definitions (topic_type, encoding, \
+                     encoded_message_definition, type_description_hash) VALUES (?1, 'ros2msg', ?2, '')",
+                    rusqlite::params![type_name, definition],
+                )
+                .map_err(sql)?;
+                id
+            }
+        };
+        self.topics.push(Topic {
+            name: name.to_string(),
+            type_name: type_name.to_string(),
+            qos,
+            id,
+            count: 0,
+        });
+        Ok(())
+    }
+
+    /// Writes one CDR message (with its encapsulation header) on an added topic.
+    pub fn write_raw(
+        &mut self,
+        topic: &str,
+        log_time_ns: u64,
+        data: &[u8],
+    ) -> Result<(), BagError> {
+        let Some(t) = self.topics.iter_mut().find(|t| t.name == topic) else {
+            return Err(BagError::Other(format!("topic {topic} was not added")));
+        };
+        let compressed;
+        let data = if self.options.compression == Compression::Message {
+            compressed = zstd::encode_all(data, 0).map_err(io(&self.file))?;
+            compressed.as_slice()
+        } else {
+            data
+        };
+        match &mut self.backend {
+            Backend::Mcap(w) => {
+                let header = mcap::records::MessageHeader {
+                    channel_id: t.id,
+                    sequence: u32::try_from(t.count).unwrap_or(u32::MAX),
+                    log_time: log_time_ns,
+                    publish_time: log_time_ns,
+                };
+                w.write_to_known_channel(&header, data)
+                    .map_err(|source| BagError::McapWrite {
+                        path: self.file.clone(),
+                        source,
+                    })?;
+            }
+            Backend::Sqlite(db) => {
+                let time = i64::try_from(log_time_ns).unwrap_or(i64::MAX);
+                db.prepare_cached(
+                    "INSERT INTO messages (topic_id, timestamp, data) VALUES (?1, ?2, ?3)",
+                )
+                .and_then(|mut s| s.execute(rusqlite::params![t.id, time, data]))
+                .map_err(|source| BagError::Sqlite {
+                    path: self.file.clone(),
+                    source,
+                })?;
+            }
+        }
+        t.count += 1;
+        self.bounds = Some(match self.bounds {
+            None => (log_time_ns, log_time_ns),
+            Some((a, b)) => (a.min(log_time_ns), b.max(log_time_ns)),
+        });
+        Ok(())
+    }
+
+    /// Encodes and writes a typed message.
+    pub fn write<M: RosMessage>(
+        &mut self,
+        topic: &str,
+        log_time_ns: u64,
+        msg: &M,
+    ) -> Result<(), BagError> {
+        let data = msg.encode_cdr().map_err(|source| BagError::Encode {
+            path: self.file.clone(),
+            topic: topic.to_string(),
+            source,
+        })?;
+        self.write_raw(topic, log_time_ns, &data)
+    }
+
+    /// Messages written so far.
+    pub fn message_count(&self) -> u64 {
+        self.topics.iter().map(|t| t.count).sum()
+    }
+
+    /// Closes the storage file, writes `metadata.yaml` and renames the folder to `OUT`.
+    pub fn finish(self) -> Result<PathBuf, BagError> {
+        let (start, end) = self.bounds.unwrap_or((0, 0));
+        let count = self.message_count();
+        let info_text = |files: &[String]| -> Result<String, BagError> {
+            let duration = metadata::Duration {
+                nanoseconds: end - start,
+            };
+            let starting_time = StartingTime {
+                nanoseconds_since_epoch: start,
+            };
+            let compressed = self.options.compression != Compression::None;
+            metadata::to_yaml(&BagInfo {
+                version: 9,
+                storage_identifier: self.options.storage.identifier().into(),
+                relative_file_paths: files.to_vec(),
+                duration,
+                starting_time,
+                message_count: count,
+                topics_with_message_count: self
+                    .topics
+                    .iter()
+                    .map(|t| TopicWithCount {
+                        topic_metadata: TopicMetadata {
+                            name: t.name.clone(),
+                            type_name: t.type_name.clone(),
+                            serialization_format: "cdr".into(),
+                            offered_qos_profiles: metadata::qos_value(&t.qos),
+                            type_description_hash: String::new(),
+                        },
+                        message_count: t.count,
+                    })
+                    .collect(),
+                compression_format: if compressed { "zstd" } else { "" }.into(),
+                compression_mode: match self.options.compression {
+                    Compression::None => "",
+                    Compression::File => "file",
+                    Compression::Message => "message",
+                }
+                .into(),
+                files: files
+                    .iter()
+                    .map(|f| FileInfo {
+                        path: f.clone(),
+                        starting_time,
+                        duration,
+                        message_count: count,
+                    })
+                    .collect(),
+                custom_data: None,
+                ros_distro: "jazzy".into(),
+            })
+        };
+        let file_name = self
+            .file
+            .file_name()
+            .and_then(|n| n.to_str())
+            .unwrap_or_default()
+            .to_string();
+        let text = info_text(std::slice::from_ref(&file_name))?;
+        match self.backend {
+            Backend::Mcap(mut w) => {
+                w.finish().map_err(|source| BagError::McapWrite {
+                    path: self.file.clone(),
+                    source,
+                })?;
+                drop(w);
+            }
+            Backend::Sqlite(db) => {
+                let sql = |source| BagError::Sqlite {
+                    path: self.file.clone(),
+                    source,
+                };
+                db.execute(
+                    "INSERT INTO metadata (metadata_version, metadata) VALUES (9, ?1)",
+                    [&text],
+                )
+                .map_err(sql)?;
+                db.execute_batch("COMMIT").map_err(sql)?;
+                db.close().map_err(|(_, source)| sql(source))?;
+            }
+        }
+        let mut files = vec![file_name];
+        if self.options.compression == Compression::File {
+            let data = std::fs::read(&self.file).map_err(io(&self.file))?;
+            let packed = zstd::encode_all(data.as_slice(), 0).map_err(io(&self.file))?;
+            let name = format!("{}.zstd", files[0]);
+            let path = self.partial.join(&name);
+            std::fs::write(&path, packed).map_err(io(&path))?;
+            std::fs::remove_file(&self.file).map_err(io(&self.file))?;
+            files = vec![name];
+        }
+        let meta = self.partial.join("metadata.yaml");
+        std::fs::write(&meta, info_text(&files)?).map_err(io(&meta))?;
+        std::fs::rename(&self.partial, &self.out).map_err(io(&self.out))?;
+        Ok(self.out)
+    }
+}
+
+/// Jazzy's rosbag2 SQLite3 schema (version 4); messages go in one transaction.
+const SQLITE_SCHEMA: &str = "
+CREATE TABLE schema(schema_version INTEGER PRIMARY KEY, ros_distro TEXT NOT NULL);
+CREATE TABLE metadata(id INTEGER PRIMARY KEY, metadata_version INTEGER NOT NULL, metadata TEXT NOT NULL);
+CREATE TABLE topics(id INTEGER PRIMARY KEY, name TEXT NOT NULL, type TEXT NOT NULL,
+  serialization_format TEXT NOT NULL, offered_qos_profiles TEXT NOT NULL,
+  type_description_hash TEXT NOT NULL);
+CREATE TABLE message_definitions(id INTEGER PRIMARY KEY, topic_type TEXT NOT NULL,
+  encoding TEXT NOT NULL, encoded_message_definition TEXT NOT NULL,
+  type_description_hash TEXT NOT NULL);
+CREATE TABLE messages(id INTEGER PRIMARY KEY, topic_id INTEGER NOT NULL,
+  timestamp INTEGER NOT NULL, data BLOB NOT NULL);
+CREATE INDEX timestamp_idx ON messages (timestamp ASC);
+INSERT INTO schema(schema_version, ros_distro) VALUES (4, 'jazzy');
+BEGIN;
+";
