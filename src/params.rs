@@ -592,26 +592,11 @@ fn unknown(name: &str) -> ParamsError {
 fn suggest(name: &str) -> Option<&'static str> {
     let candidates = PARAMETERS.iter().map(|p| p.name).chain([USE_SIM_TIME]);
     let (best, distance) = candidates
-        .map(|c| (c, edit_distance(name, c)))
+        .map(|c| (c, strsim::levenshtein(name, c)))
         .min_by_key(|&(_, d)| d)?;
     let close = distance <= 2.max(name.len() / 4);
     let prefix = name.len() >= 3 && best.starts_with(name);
     (close || prefix).then_some(best)
-}
-
-fn edit_distance(a: &str, b: &str) -> usize {
-    let b: Vec<char> = b.chars().collect();
-    let mut row: Vec<usize> = (0..=b.len()).collect();
-    for (i, ca) in a.chars().enumerate() {
-        let mut diagonal = row[0];
-        row[0] = i + 1;
-        for (j, &cb) in b.iter().enumerate() {
-            let substitute = diagonal + usize::from(ca != cb);
-            diagonal = row[j + 1];
-            row[j + 1] = substitute.min(row[j] + 1).min(diagonal + 1);
-        }
-    }
-    row[b.len()]
 }
 
 /// Set one parameter: type-check and convert `value`, then validate the whole scenario.

@@ -1261,25 +1261,10 @@ fn suggest(arg: &str) -> Option<&'static str> {
     KNOWN_OPTIONS
         .iter()
         .filter(|o| o.len() > 2)
-        .map(|o| (edit_distance(arg, o), *o))
+        .map(|o| (strsim::levenshtein(arg, o), *o))
         .filter(|(d, o)| *d <= 2.max(o.len() / 5))
         .min_by_key(|(d, _)| *d)
         .map(|(_, o)| o)
-}
-
-fn edit_distance(a: &str, b: &str) -> usize {
-    let b: Vec<char> = b.chars().collect();
-    let mut row: Vec<usize> = (0..=b.len()).collect();
-    for (i, ca) in a.chars().enumerate() {
-        let mut diagonal = row[0];
-        row[0] = i + 1;
-        for (j, cb) in b.iter().enumerate() {
-            let substitution = diagonal + usize::from(ca != *cb);
-            diagonal = row[j + 1];
-            row[j + 1] = substitution.min(row[j] + 1).min(diagonal + 1);
-        }
-    }
-    row[b.len()]
 }
 
 #[cfg(test)]
