@@ -14,6 +14,8 @@ fn short() -> Scenario {
     s.destination_xy_m = Vector2::new(300.0, 0.0);
     s.eavesdroppers_xy_m = vec![Vector2::new(100.0, -200.0)];
     s.max_iterations = 30;
+    // As the EngineConfig the replanning tests use (a parameter set reloads it from here).
+    s.min_replan_interval_s = 0.0;
     s
 }
 
@@ -300,4 +302,46 @@ fn slow_solves_start_replans_further_ahead() {
     assert_eq!(req.first_slot, 3 + lead);
     assert_eq!(req.mission.slots as u32, 40 - (3 + lead - 1));
     assert_eq!(req.scenario.max_iterations, 20);
+}
+
+#[test]
+fn a_speed_limit_lowered_in_flight_binds_on_the_replanned_slots() {
+    let mut e = Engine::new(
+        short(),
+        EngineConfig {
+            replan_threshold_m: 10.0,
+            min_replan_interval_s: 0.0,
+        },
+    );
+    start(&mut e);
+    drive(&mut e, 1.0, Input::Tick);
+    let fastest = e
+        .current()
+        .map(|c| {
+            c.plan
+                .velocity_mps
+                .iter()
+                .map(|v| v.norm())
+                .fold(0.0, f64::max)
+        })
+        .expect("plan");
+    let mut lowered = e.scenario().clone();
+    lowered.v_max_mps = (fastest - 2.0).max(25.0);
+    let v_max = lowered.v_max_mps;
+    let mut out = drive(
+        &mut e,
+        1.5,
+        Input::ParameterSet {
+            name: "v_max_mps".into(),
+            scenario: Box::new(lowered),
+        },
+    );
+    out.extend(drive(&mut e, 2.0, Input::Tick));
+    let p = plans(&out);
+    assert_eq!(p.len(), 1, "{out:?}");
+    assert_eq!(p[0].trigger, "parameter v_max_mps");
+    let v = &p[0].plan.velocity_mps;
+    for speed in v[1..v.len() - 1].iter().map(|v| v.norm()) {
+        assert!(speed <= v_max * (1.0 + 1e-6), "{speed} > {v_max}");
+    }
 }

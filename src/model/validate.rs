@@ -95,7 +95,9 @@ pub fn validate(s: &Scenario, plan: &Plan) -> Vec<Violation> {
     validate_with(s, plan, None)
 }
 
-/// As [`validate`], with an explicit final velocity (replans end as the mission would).
+/// As [`validate`], with an explicit final velocity (replans end as the mission would). A
+/// replan's boundary velocities v[0] and v[N] are given states, so the speed limit is not
+/// checked on them (a v_max lowered in flight binds on the planned slots).
 pub fn validate_with(
     s: &Scenario,
     plan: &Plan,
@@ -178,7 +180,9 @@ pub fn validate_with(
         out.push(Violation::Periodic { error_mps: ep });
     }
     for (i, v) in plan.velocity_mps.iter().enumerate() {
-        if v.norm() > s.v_max_mps * (1.0 + TOL_REL) + 1e-9 {
+        // A replan's boundary velocities are given (see `validate_with`), not planned.
+        let given = velocity_final.is_some() && (i == 0 || i == n);
+        if !given && v.norm() > s.v_max_mps * (1.0 + TOL_REL) + 1e-9 {
             out.push(Violation::Speed {
                 n: i,
                 speed_mps: v.norm(),

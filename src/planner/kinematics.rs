@@ -76,8 +76,14 @@ impl Kinematics {
         }
         let vmax = s.v_max_mps / u.velocity_mps;
         let amax = s.a_max_mps2 / u.accel_mps2;
+        // A fixed start or final velocity (a replan's boundary state) is given, not decided:
+        // it may exceed a v_max lowered since (the speed limit binds on the rest).
         for i in 0..=n {
-            m.soc(vmax, vec![k.vx[i].into(), k.vy[i].into()]);
+            let given = (i == 0 && ctx.mission.start_velocity_mps.is_some())
+                || (i == n && ctx.mission.final_velocity_mps.is_some());
+            if !given {
+                m.soc(vmax, vec![k.vx[i].into(), k.vy[i].into()]);
+            }
         }
         for i in 0..n {
             m.soc(amax, vec![k.ax[i].into(), k.ay[i].into()]);
