@@ -70,11 +70,7 @@ pub fn step(
             m.le(pr, cap_r);
             sum_r.add_term(pr, 1.0);
             let u_rd = m.var();
-            m.rsoc(
-                (Affine::from(u_rd) - h2) * 0.5,
-                1.0,
-                vec![Affine::from(qx) - wd.x, Affine::from(qy) - wd.y],
-            );
+            kin.sq_dist_epigraph(&mut m, u_rd, j, &wd, h2);
             // UAV -> D: s <= log2(u + c p) - log2(u_m) - (u - u_m) / (u_m ln 2).
             let um = (qm - wd).norm_squared() + h2;
             let t_rd = m.var();
@@ -121,11 +117,7 @@ pub fn step(
             m.le(ps, cap_s);
             sum_s.add_term(ps, 1.0);
             let u_sr = m.var();
-            m.rsoc(
-                (Affine::from(u_sr) - h2) * 0.5,
-                1.0,
-                vec![Affine::from(qx) - ws.x, Affine::from(qy) - ws.y],
-            );
+            kin.sq_dist_epigraph(&mut m, u_sr, j, &ws, h2);
             reward.add_term(u_sr, -SLACK_PRESSURE);
             // S -> UAV, secure bits: lower bound as for UAV -> D, minus the tangent of the
             // (concave) S -> E rate at p_m (eq. se_ub), worst eavesdropper; [.]^+ by

@@ -91,6 +91,19 @@ impl Kinematics {
         k
     }
 
+    /// `u >= ||q[j] - w||^2 + H^2` (eqs. u_rd, u_sr) as a rotated second-order cone; `w` and
+    /// `h2` in length units.
+    pub fn sq_dist_epigraph(&self, m: &mut Model, u: Var, j: usize, w: &Vector2<f64>, h2: f64) {
+        m.rsoc(
+            (Affine::from(u) - h2) * 0.5,
+            1.0,
+            vec![
+                Affine::from(self.qx[j]) - w.x,
+                Affine::from(self.qy[j]) - w.y,
+            ],
+        );
+    }
+
     /// The trajectory in SI units.
     pub fn read(&self, sol: &Solution, ctx: &Context) -> Trajectory {
         let u = ctx.units;

@@ -57,11 +57,7 @@ pub fn step(
         let u_rd = m.var();
         let u_sr = m.var();
         for (uv, w) in [(u_rd, wd), (u_sr, ws)] {
-            m.rsoc(
-                (Affine::from(uv) - h2) * 0.5,
-                1.0,
-                vec![Affine::from(qx) - w.x, Affine::from(qy) - w.y],
-            );
+            kin.sq_dist_epigraph(&mut m, uv, j, &w, h2);
         }
         // s <= A - B (u_rd - u_m) (eq. rd_lb), s >= 0 (eq. s_0).
         let c_rd = ctx.g_relay * pr;
