@@ -16,4 +16,4 @@ mod solver;
 
 pub use expr::{Affine, Var};
 pub use model::{ConeKind, Model};
-pub use solver::{ConicError, Solution, SolveStatus, Solver, SolverSettings};
+pub use solver::{ConicError, Solution, SolveStats, SolveStatus, Solver, SolverSettings};

@@ -23,6 +23,11 @@ pub struct SolverSettings {
     pub time_limit_s: f64,
     /// Print Clarabel's iteration log. Default false.
     pub verbose: bool,
+    /// Relative and absolute stopping tolerances of Clarabel's iterative refinement of each
+    /// KKT solve. Defaults 1e-13 and 1e-12 (Clarabel's). Refinement is a large share of the
+    /// solve time, and the planner judges every step by the model afterwards.
+    pub refinement_reltol: f64,
+    pub refinement_abstol: f64,
 }
 
 impl Default for SolverSettings {
@@ -34,6 +39,8 @@ impl Default for SolverSettings {
             tol_feas: 1e-8,
             time_limit_s: f64::INFINITY,
             verbose: false,
+            refinement_reltol: 1e-13,
+            refinement_abstol: 1e-12,
         }
     }
 }
@@ -47,6 +54,8 @@ impl SolverSettings {
             tol_feas: self.tol_feas,
             time_limit: self.time_limit_s,
             verbose: self.verbose,
+            iterative_refinement_reltol: self.refinement_reltol,
+            iterative_refinement_abstol: self.refinement_abstol,
             // In-place data updates need both off (Clarabel's data_updating).
             presolve_enable: false,
             input_sparse_dropzeros: false,
@@ -250,12 +259,22 @@ impl Assembled {
     }
 }
 
+/// What the last solve cost, as Clarabel reports it.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct SolveStats {
+    /// Interior-point iterations.
+    pub ipm_iterations: u32,
+    /// Wall time of Clarabel's solve, s (excludes model building, assembly and setup).
+    pub solve_s: f64,
+}
+
 /// A reusable solver: the first solve of a sparsity pattern sets Clarabel up; later solves of
 /// a model with the same pattern only overwrite A, b and q (`update_*`), skipping the
 /// symbolic factorisation.
 pub struct Solver {
     settings: SolverSettings,
     resident: Option<(DefaultSolver<f64>, Assembled)>,
+    last: Option<SolveStats>,
 }
 
 impl fmt::Debug for Solver {
@@ -273,6 +292,7 @@ impl Solver {
         Solver {
             settings,
             resident: None,
+            last: None,
         }
     }
 
@@ -281,17 +301,28 @@ impl Solver {
         &self.settings
     }
 
-    /// Changes the settings; a resident Clarabel instance is dropped if they differ
-    /// (Clarabel's settings are fixed at setup).
+    /// Changes the settings. A resident Clarabel instance keeps its symbolic factorisation
+    /// (tolerances may change between solves); it is dropped only if Clarabel refuses.
     pub fn set_settings(&mut self, settings: SolverSettings) {
         if settings != self.settings {
+            if let Some((solver, _)) = &mut self.resident {
+                if solver.update_settings(settings.clarabel()).is_err() {
+                    self.resident = None;
+                }
+            }
             self.settings = settings;
-            self.resident = None;
         }
+    }
+
+    /// The cost of the last solve that reached Clarabel's interior-point loop, if any; taken
+    /// (reset to `None`) by the call.
+    pub fn take_stats(&mut self) -> Option<SolveStats> {
+        self.last.take()
     }
 
     /// Solve `model`; `maximize` models report their maximum.
     pub fn solve(&mut self, model: &Model) -> Result<Solution, ConicError> {
+        self.last = None;
         let data = assemble(model);
         let reused = match &mut self.resident {
             Some((solver, old)) if old.same_pattern(&data) => {
@@ -327,8 +358,15 @@ impl Solver {
         let Some((solver, data)) = self.resident.as_mut() else {
             return Err(ConicError::Failed("no resident solver".into()));
         };
+        // Timed for reports only (`SolveStats`); no result depends on it.
+        let t0 = std::time::Instant::now();
         solver.solve();
+        let solve_s = t0.elapsed().as_secs_f64();
         let sol = &solver.solution;
+        self.last = Some(SolveStats {
+            ipm_iterations: sol.iterations,
+            solve_s,
+        });
         let status = match sol.status {
             SolverStatus::Solved => SolveStatus::Solved,
             SolverStatus::AlmostSolved => SolveStatus::AlmostSolved,
