@@ -512,15 +512,7 @@ impl Engine {
             return None;
         }
         let (_, _, buffer) = self.state_after(k)?;
-        Some(Plan {
-            position_m: p.position_m[i..].to_vec(),
-            velocity_mps: p.velocity_mps[i..].to_vec(),
-            acceleration_mps2: p.acceleration_mps2[i..].to_vec(),
-            source_power_w: p.source_power_w[i..].to_vec(),
-            relay_power_w: p.relay_power_w[i..].to_vec(),
-            receive_fraction: p.receive_fraction[i..].to_vec(),
-            initial_buffer_bits: buffer,
-        })
+        Some(p.tail(i, buffer))
     }
 
     fn new_mission(&mut self, now_s: f64, out: &mut Vec<Output>) {

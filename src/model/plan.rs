@@ -33,4 +33,18 @@ impl Plan {
     pub fn slots(&self) -> usize {
         self.receive_fraction.len()
     }
+
+    /// The plan from state `i` on (slots i+1..=N), holding `initial_buffer_bits` before its
+    /// first slot: what a replan from that state starts from. `i` must be below N.
+    pub fn tail(&self, i: usize, initial_buffer_bits: f64) -> Plan {
+        Plan {
+            position_m: self.position_m[i..].to_vec(),
+            velocity_mps: self.velocity_mps[i..].to_vec(),
+            acceleration_mps2: self.acceleration_mps2[i..].to_vec(),
+            source_power_w: self.source_power_w[i..].to_vec(),
+            relay_power_w: self.relay_power_w[i..].to_vec(),
+            receive_fraction: self.receive_fraction[i..].to_vec(),
+            initial_buffer_bits,
+        }
+    }
 }

@@ -2,6 +2,7 @@
 //! step accepted only if the model's SEE of the repaired, valid plan does not drop.
 
 use super::context::{Context, Iterate, Links};
+use super::observe::{Observer, Progress, Subproblem, Work};
 use super::repair::{cap_to_floor, repair};
 use super::{joint, power, schedule, trajectory, PlanError};
 use crate::conic::{Solver, SolverSettings};
@@ -17,6 +18,35 @@ pub struct Blocks {
     pub power: bool,
     pub trajectory: bool,
 }
+
+/// Which trajectory step ends an outer iteration.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Step5 {
+    /// The paper's (P1.3.2), powers held.
+    Paper,
+    /// The joint power-trajectory step.
+    Joint,
+}
+
+/// How one run proceeds.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunOptions {
+    pub blocks: Blocks,
+    pub step: Step5,
+    pub max_iterations: u32,
+    /// Stop when an outer iteration gains less than this (relative), at the tightest gap.
+    pub tolerance: f64,
+    /// Gap tolerance of the first conic solves.
+    pub gap_start: f64,
+    /// Name of the run in progress reports.
+    pub name: String,
+}
+
+/// After this many consecutive rejected schedules the LP is tried only every
+/// [`SCHEDULE_RETRY`] iterations: a rejected schedule leaves the iterate exactly as the
+/// power step for the old schedule does, so skipping it changes nothing but the time.
+const SCHEDULE_REJECTIONS: u32 = 3;
+const SCHEDULE_RETRY: u32 = 5;
 
 /// Result of one run of the alternating algorithm.
 #[derive(Debug, Clone)]
@@ -39,26 +69,41 @@ pub struct Solvers {
 
 /// Duality-gap tolerance of the first conic solves; every step is judged by the model
 /// afterwards, so early steps need little accuracy.
-const GAP_TOL_START: f64 = 1e-4;
+pub const GAP_TOL_START: f64 = 1e-4;
 /// Tightest gap tolerance: reached before convergence is declared.
 const GAP_TOL_END: f64 = 1e-8;
+
+/// Iterative-refinement tolerances of the planner's solves: Clarabel's defaults (1e-13,
+/// 1e-12) spend more time refining than factorising, and every step is validated afterwards.
+const REFINEMENT_TOL: f64 = 1e-9;
 
 fn conic_settings(gap: f64) -> SolverSettings {
     SolverSettings {
         tol_gap_abs: gap,
         tol_gap_rel: gap,
         tol_feas: 1e-8,
+        refinement_reltol: REFINEMENT_TOL,
+        refinement_abstol: REFINEMENT_TOL,
         ..SolverSettings::default()
     }
 }
 
 impl Solvers {
     pub fn new() -> Self {
+        Self::with_gap(GAP_TOL_START)
+    }
+
+    /// Solvers whose conic subproblems start at gap tolerance `gap`.
+    pub fn with_gap(gap: f64) -> Self {
         Solvers {
-            schedule: Solver::new(SolverSettings::default()),
-            power: Solver::new(conic_settings(GAP_TOL_START)),
-            trajectory: Solver::new(conic_settings(GAP_TOL_START)),
-            joint: Solver::new(conic_settings(GAP_TOL_START)),
+            schedule: Solver::new(SolverSettings {
+                refinement_reltol: REFINEMENT_TOL,
+                refinement_abstol: REFINEMENT_TOL,
+                ..SolverSettings::default()
+            }),
+            power: Solver::new(conic_settings(gap)),
+            trajectory: Solver::new(conic_settings(gap)),
+            joint: Solver::new(conic_settings(gap)),
         }
     }
 
@@ -76,6 +121,27 @@ impl Default for Solvers {
     }
 }
 
+/// [`score`], timed as evaluation work.
+fn score_obs(ctx: &Context, it: &Iterate, obs: &dyn Observer) -> Option<f64> {
+    obs.begin(Work::Evaluation);
+    let v = score(ctx, it);
+    obs.end(Work::Evaluation, None);
+    v
+}
+
+/// Runs one subproblem step between the observer's begin and end, with its solve's cost.
+fn observed<R>(
+    obs: &dyn Observer,
+    sp: Subproblem,
+    solver: &mut Solver,
+    f: impl FnOnce(&mut Solver) -> R,
+) -> R {
+    obs.begin(Work::Step(sp));
+    let r = f(solver);
+    obs.end(Work::Step(sp), solver.take_stats());
+    r
+}
+
 /// SEE of an iterate if its plan passes validation, else `None`.
 pub fn score(ctx: &Context, it: &Iterate) -> Option<f64> {
     let plan = it.to_plan(ctx);
@@ -85,6 +151,13 @@ pub fn score(ctx: &Context, it: &Iterate) -> Option<f64> {
     }
     let see = evaluate(ctx.scenario, &plan).see_bits_per_joule;
     see.is_finite().then_some(see)
+}
+
+/// A coarse iterate carried to the fine grid `fine` and repaired there.
+pub fn refined(fine: &Context, coarse: &Iterate, factor: usize) -> Iterate {
+    let mut it = super::multilevel::refine(fine, coarse, factor);
+    repair(fine, &mut it);
+    it
 }
 
 /// Relay (and source) powers offered to the scheduling LP: a slot whose link is idle is
@@ -114,6 +187,7 @@ fn schedule_and_power(
     sol: &mut Solvers,
     cur: &Iterate,
     blocks: Blocks,
+    obs: &dyn Observer,
 ) -> Result<Iterate, PlanError> {
     let s = ctx.scenario;
     let u = ctx.units;
@@ -125,11 +199,13 @@ fn schedule_and_power(
             &offered(&cur.ps_w, s.source_power_avg_w()),
             &offered(&cur.pr_w, s.relay_power_avg_w()),
         );
-        let relaxed =
-            schedule::solve(&mut sol.schedule, ctx, &links).map_err(|e| PlanError::Solver {
-                step: "schedule (P1.1)",
-                source: e,
-            })?;
+        let relaxed = observed(obs, Subproblem::Schedule, &mut sol.schedule, |sv| {
+            schedule::solve(sv, ctx, &links)
+        })
+        .map_err(|e| PlanError::Solver {
+            step: "schedule (P1.1)",
+            source: e,
+        })?;
         cand.lambda = schedule::round(&relaxed, s.subslots);
     }
     if blocks.power {
@@ -138,11 +214,13 @@ fn schedule_and_power(
         inp.lambda = &lambda;
         let mut last = f64::NEG_INFINITY;
         for _ in 0..POWER_STEPS {
-            let (ps, pr, obj) =
-                power::step(&mut sol.power, ctx, &inp).map_err(|e| PlanError::Solver {
-                    step: "power (P1.2.2)",
-                    source: e,
-                })?;
+            let (ps, pr, obj) = observed(obs, Subproblem::Power, &mut sol.power, |sv| {
+                power::step(sv, ctx, &inp)
+            })
+            .map_err(|e| PlanError::Solver {
+                step: "power (P1.2.2)",
+                source: e,
+            })?;
             inp.ps = ps;
             inp.pr = pr;
             if (obj - last).abs() <= 1e-7 * obj.abs().max(1e-9) {
@@ -153,102 +231,148 @@ fn schedule_and_power(
         cand.ps_w = inp.ps.iter().map(|p| p * u.source_w).collect();
         cand.pr_w = inp.pr.iter().map(|p| p * u.relay_w).collect();
     }
+    obs.begin(Work::Evaluation);
     repair(ctx, &mut cand);
+    obs.end(Work::Evaluation, None);
     Ok(cand)
 }
 
-/// Replaces `cur` by the best candidate whose validated SEE beats `see`.
-fn accept_best(ctx: &Context, cur: &mut Iterate, see: &mut f64, candidates: Vec<Iterate>) {
+/// Replaces `cur` by the best candidate whose validated SEE beats `see`; true if one did.
+fn accept_best(
+    ctx: &Context,
+    cur: &mut Iterate,
+    see: &mut f64,
+    candidates: Vec<Iterate>,
+    obs: &dyn Observer,
+) -> bool {
+    let mut accepted = false;
     for cand in candidates {
-        if let Some(v) = score(ctx, &cand) {
+        if let Some(v) = score_obs(ctx, &cand, obs) {
             if v > *see {
                 *cur = cand;
                 *see = v;
+                accepted = true;
             }
         }
     }
+    accepted
 }
 
 /// The two ways to attach a new trajectory's powers, both repaired: relay powers lowered so
 /// the true UAV -> D rate equals the rate the step reserved (causality-safe by construction),
 /// and the step's powers kept where causality allows (NOTES, pitfalls).
-fn reattach(ctx: &Context, moved: Iterate, rd_floor: &[f64]) -> Vec<Iterate> {
+fn reattach(ctx: &Context, moved: Iterate, rd_floor: &[f64], obs: &dyn Observer) -> Vec<Iterate> {
+    obs.begin(Work::Evaluation);
     let mut capped = moved.clone();
     cap_to_floor(ctx, &mut capped, rd_floor);
     repair(ctx, &mut capped);
     let mut kept = moved;
     repair(ctx, &mut kept);
+    obs.end(Work::Evaluation, None);
     vec![capped, kept]
 }
 
 /// Runs Algorithm 1 (or the blocks asked for) from `start` until the relative SEE gain of an
-/// outer iteration is below `tolerance` or `max_iterations` is reached.
-pub fn run(ctx: &Context, start: Iterate, blocks: Blocks) -> Result<RunResult, PlanError> {
+/// outer iteration is below the tolerance at the tightest solver accuracy, or the iteration
+/// cap is reached. The SEE never drops: every step is accepted only if the model's SEE of the
+/// repaired, valid candidate is higher.
+pub fn run(
+    ctx: &Context,
+    start: Iterate,
+    opts: &RunOptions,
+    obs: &dyn Observer,
+) -> Result<RunResult, PlanError> {
     let s = ctx.scenario;
-    let mut sol = Solvers::new();
+    let blocks = opts.blocks;
+    let mut sol = Solvers::with_gap(opts.gap_start);
     let mut cur = start;
     repair(ctx, &mut cur);
-    let mut see = score(ctx, &cur).unwrap_or(f64::NEG_INFINITY);
+    let mut see = score_obs(ctx, &cur, obs).unwrap_or(f64::NEG_INFINITY);
     let mut history = vec![see];
+    let report = |iteration: u32, see: f64| {
+        obs.progress(&Progress {
+            run: &opts.name,
+            slots: ctx.n(),
+            iteration,
+            see_bits_per_joule: see,
+        })
+    };
+    report(0, see);
     let mut iterations = 0;
-    let mut gap = GAP_TOL_START;
-    while iterations < s.max_iterations {
+    let mut gap = opts.gap_start.max(GAP_TOL_END);
+    let mut rejected_schedules = 0u32;
+    while iterations < opts.max_iterations {
         iterations += 1;
         let before = see;
         // Steps 3-4: scheduling (P1.1) and power (P1.2.2).
         if blocks.schedule || blocks.power {
-            let cand = schedule_and_power(ctx, &mut sol, &cur, blocks)?;
-            let cand_lambda = cand.lambda.clone();
-            let improved = score(ctx, &cand).is_some_and(|v| v > see);
-            accept_best(ctx, &mut cur, &mut see, vec![cand]);
-            if !improved && blocks.schedule && blocks.power && cand_lambda != cur.lambda {
+            let try_schedule = blocks.schedule
+                && (rejected_schedules < SCHEDULE_REJECTIONS || iterations % SCHEDULE_RETRY == 0);
+            let first = Blocks {
+                schedule: try_schedule,
+                ..blocks
+            };
+            let cand = schedule_and_power(ctx, &mut sol, &cur, first, obs)?;
+            let new_schedule = cand.lambda != cur.lambda;
+            let improved = accept_best(ctx, &mut cur, &mut see, vec![cand], obs);
+            if try_schedule {
+                // Counted as rejected too: an LP that keeps the schedule changed nothing.
+                if improved && new_schedule {
+                    rejected_schedules = 0;
+                } else {
+                    rejected_schedules += 1;
+                }
+            }
+            if !improved && new_schedule && blocks.power {
                 // The new schedule did not pay: improve the powers for the old one.
                 let only_power = Blocks {
                     schedule: false,
                     ..blocks
                 };
-                let cand = schedule_and_power(ctx, &mut sol, &cur, only_power)?;
-                accept_best(ctx, &mut cur, &mut see, vec![cand]);
+                let cand = schedule_and_power(ctx, &mut sol, &cur, only_power, obs)?;
+                accept_best(ctx, &mut cur, &mut see, vec![cand], obs);
             }
         }
         // Step 5: one Dinkelbach step at mu = current SEE, of (P1.3.2) or of the joint
         // power-trajectory problem that replaces it. A failed solve keeps the iterate.
         if blocks.trajectory && see.is_finite() {
             let mu = see * ctx.units.power_w / s.bandwidth_hz;
-            if s.joint_step {
-                if let Ok(step) = joint::step(&mut sol.joint, ctx, &cur, mu) {
-                    let moved = Iterate {
-                        traj: step.traj,
-                        ps_w: step.ps_w,
-                        pr_w: step.pr_w,
-                        lambda: cur.lambda.clone(),
-                    };
-                    accept_best(
-                        ctx,
-                        &mut cur,
-                        &mut see,
-                        reattach(ctx, moved, &step.rd_floor),
-                    );
+            match opts.step {
+                Step5::Joint => {
+                    let r = observed(obs, Subproblem::Joint, &mut sol.joint, |sv| {
+                        joint::step(sv, ctx, &cur, mu)
+                    });
+                    if let Ok(step) = r {
+                        let moved = Iterate {
+                            traj: step.traj,
+                            ps_w: step.ps_w,
+                            pr_w: step.pr_w,
+                            lambda: cur.lambda.clone(),
+                        };
+                        let cands = reattach(ctx, moved, &step.rd_floor, obs);
+                        accept_best(ctx, &mut cur, &mut see, cands, obs);
+                    }
                 }
-            } else {
-                let se = se_rates(ctx, &cur.ps_w);
-                if let Ok(step) = trajectory::step(&mut sol.trajectory, ctx, &cur, &se, mu) {
-                    let moved = Iterate {
-                        traj: step.traj,
-                        ..cur.clone()
-                    };
-                    accept_best(
-                        ctx,
-                        &mut cur,
-                        &mut see,
-                        reattach(ctx, moved, &step.rd_floor),
-                    );
+                Step5::Paper => {
+                    let se = se_rates(ctx, &cur.ps_w);
+                    let r = observed(obs, Subproblem::Trajectory, &mut sol.trajectory, |sv| {
+                        trajectory::step(sv, ctx, &cur, &se, mu)
+                    });
+                    if let Ok(step) = r {
+                        let moved = Iterate {
+                            traj: step.traj,
+                            ..cur.clone()
+                        };
+                        let cands = reattach(ctx, moved, &step.rd_floor, obs);
+                        accept_best(ctx, &mut cur, &mut see, cands, obs);
+                    }
                 }
             }
         }
         history.push(see);
+        report(iterations, see);
         let gain = (see - before) / before.abs().max(1e-300);
-        if before.is_finite() && gain < s.tolerance {
+        if before.is_finite() && gain < opts.tolerance {
             // Coarse-to-fine: a stalled step may only be an inexact solve; converge only at
             // the tightest solver accuracy.
             if gap <= GAP_TOL_END {

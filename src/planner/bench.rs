@@ -15,7 +15,7 @@ pub fn subproblem_times(s: &Scenario) -> Result<[f64; 4], PlanError> {
     let ctx = Context::new(s, Mission::from_scenario(s));
     let n = ctx.n();
     let traj = match initial::double_circular_waypoints(&ctx, 1) {
-        Some(w) => initial::project(&ctx, &w)?,
+        Some(w) => initial::project(&ctx, &w, &super::Silent)?,
         None => initial::straight(&ctx),
     };
     let mut it = Iterate {

@@ -116,6 +116,20 @@ pub struct Iterate {
 }
 
 impl Iterate {
+    /// The iterate a plan is (its relay buffer aside).
+    pub fn from_plan(p: &Plan) -> Self {
+        Iterate {
+            traj: Trajectory {
+                q: p.position_m.clone(),
+                v: p.velocity_mps.clone(),
+                a: p.acceleration_mps2.clone(),
+            },
+            ps_w: p.source_power_w.clone(),
+            pr_w: p.relay_power_w.clone(),
+            lambda: p.receive_fraction.clone(),
+        }
+    }
+
     pub fn to_plan(&self, ctx: &Context) -> Plan {
         Plan {
             position_m: self.traj.q.clone(),

@@ -7,6 +7,7 @@ use nalgebra::Vector2;
 
 use super::context::{Context, Trajectory};
 use super::kinematics::Kinematics;
+use super::observe::{Observer, Subproblem, Work};
 use super::PlanError;
 use crate::conic::{Affine, Model, Solver, SolverSettings};
 use crate::model::energy::min_power_speed_mps;
@@ -76,7 +77,11 @@ pub fn double_circular_waypoints(ctx: &Context, laps: u32) -> Option<Vec<Vector2
 
 /// The feasible trajectory closest to `waypoints` (sum of distances), subject to the
 /// kinematics, limits and boundary conditions of (P1): a small SOCP.
-pub fn project(ctx: &Context, waypoints: &[Vector2<f64>]) -> Result<Trajectory, PlanError> {
+pub fn project(
+    ctx: &Context,
+    waypoints: &[Vector2<f64>],
+    obs: &dyn Observer,
+) -> Result<Trajectory, PlanError> {
     let n = ctx.n();
     let u = ctx.units;
     let mut m = Model::new();
@@ -93,7 +98,10 @@ pub fn project(ctx: &Context, waypoints: &[Vector2<f64>]) -> Result<Trajectory, 
     }
     m.minimize(cost);
     let mut solver = Solver::new(SolverSettings::default());
-    let sol = solver.solve(&m).map_err(|e| PlanError::Solver {
+    obs.begin(Work::Step(Subproblem::Initial));
+    let sol = solver.solve(&m);
+    obs.end(Work::Step(Subproblem::Initial), solver.take_stats());
+    let sol = sol.map_err(|e| PlanError::Solver {
         step: "initial trajectory",
         source: e,
     })?;

@@ -8,7 +8,8 @@
 //! - [`Design::Sf`] ("SF/w"): straight flight q0 -> qF at constant speed; scheduling and
 //!   powers optimised.
 //!
-//! The planner is pure and deterministic: no clock, no I/O, one thread.
+//! The planner is pure and deterministic: no clock, no I/O. Independent runs (starts, grid
+//! levels) may proceed on several threads; the result never depends on their order.
 
 mod algorithm;
 pub mod bench;
@@ -18,6 +19,8 @@ mod initial;
 mod joint;
 mod kinematics;
 mod mission;
+mod multilevel;
+pub mod observe;
 mod power;
 mod repair;
 mod schedule;
@@ -28,9 +31,10 @@ use std::str::FromStr;
 
 use thiserror::Error;
 
-pub use algorithm::Blocks;
+pub use algorithm::{Blocks, Step5};
 pub use context::{Iterate, Trajectory};
 pub use mission::{Mission, Units};
+pub use observe::{Observer, Silent};
 
 use crate::conic::ConicError;
 use crate::model::{evaluate, validate::validate_with, Evaluation, Plan, Scenario};
@@ -107,6 +111,16 @@ pub struct PlanOutcome {
     pub start: String,
 }
 
+impl Step5 {
+    /// Name used in reports.
+    pub fn name(self) -> &'static str {
+        match self {
+            Step5::Paper => "paper step",
+            Step5::Joint => "joint step",
+        }
+    }
+}
+
 /// Plans the scenario's own mission (P1).
 pub fn plan(s: &Scenario, design: Design) -> Result<PlanOutcome, PlanError> {
     plan_mission(s, &Mission::from_scenario(s), design)
@@ -129,28 +143,92 @@ pub fn plan_mission_warm(
     design: Design,
     warm: Option<&Plan>,
 ) -> Result<PlanOutcome, PlanError> {
+    plan_mission_observed(s, mission, design, warm, &Silent)
+}
+
+/// A start of one run: its name, the iterate and the trajectory step it uses.
+struct Start {
+    name: String,
+    iterate: Iterate,
+    step: Step5,
+}
+
+/// A finished run.
+struct Finished {
+    name: String,
+    run: algorithm::RunResult,
+}
+
+/// Runs every start (in parallel), keeping the best finite result; ties go to the earlier
+/// start, so the choice never depends on which thread finished first.
+fn run_starts(
+    ctx: &Context,
+    starts: Vec<Start>,
+    base: &algorithm::RunOptions,
+    level: &str,
+    obs: &dyn Observer,
+) -> Result<Finished, PlanError> {
+    use rayon::prelude::*;
+    let results: Vec<(String, Result<algorithm::RunResult, PlanError>)> = starts
+        .into_par_iter()
+        .map(|st| {
+            let name = if level.is_empty() {
+                st.name
+            } else {
+                format!("{} ({level})", st.name)
+            };
+            let opts = algorithm::RunOptions {
+                step: st.step,
+                name: name.clone(),
+                ..base.clone()
+            };
+            let r = algorithm::run(ctx, st.iterate, &opts, obs);
+            (name, r)
+        })
+        .collect();
+    let mut best: Option<Finished> = None;
+    let mut errors = Vec::new();
+    for (name, r) in results {
+        match r {
+            Ok(r) if r.see_bits_per_joule.is_finite() => {
+                if best
+                    .as_ref()
+                    .is_none_or(|b| r.see_bits_per_joule > b.run.see_bits_per_joule)
+                {
+                    best = Some(Finished { name, run: r });
+                }
+            }
+            Ok(_) => errors.push(format!("{name}: no valid iterate")),
+            Err(e) => errors.push(format!("{name}: {e}")),
+        }
+    }
+    best.ok_or_else(|| PlanError::NoValidPlan(errors.join("; ")))
+}
+
+/// Coarse runs stop when an outer iteration gains less than this times `tolerance`.
+const COARSE_TOLERANCE_FACTOR: f64 = 10.0;
+/// Gap tolerance of the fine grid's first solves after a coarse start.
+const FINE_GAP_START: f64 = 1e-6;
+
+/// As [`plan_mission_warm`], reporting progress and work to `obs`.
+///
+/// A cold plan of the default design (`joint_step: true`) runs every start on a coarse slot
+/// grid when one divides the mission (`multilevel`), in parallel, carries the best to the
+/// mission's grid and finishes there. Plain Algorithm 1 (`joint_step: false`), the
+/// benchmarks and warm replans run on the mission's grid only.
+pub fn plan_mission_observed(
+    s: &Scenario,
+    mission: &Mission,
+    design: Design,
+    warm: Option<&Plan>,
+    obs: &dyn Observer,
+) -> Result<PlanOutcome, PlanError> {
     let ctx = Context::new(s, mission.clone());
     let warm_start = warm.filter(|p| {
         design == Design::Proposed
             && p.slots() == mission.slots
             && validate_with(s, p, mission.final_velocity_mps).is_empty()
     });
-    let starts = match warm_start {
-        Some(p) => vec![(
-            "warm (current plan)".to_string(),
-            Iterate {
-                traj: Trajectory {
-                    q: p.position_m.clone(),
-                    v: p.velocity_mps.clone(),
-                    a: p.acceleration_mps2.clone(),
-                },
-                ps_w: p.source_power_w.clone(),
-                pr_w: p.relay_power_w.clone(),
-                lambda: p.receive_fraction.clone(),
-            },
-        )],
-        None => starts(&ctx, design)?,
-    };
     let blocks = match design {
         Design::Proposed => Blocks {
             schedule: true,
@@ -163,26 +241,119 @@ pub fn plan_mission_warm(
             trajectory: false,
         },
     };
-    let mut best: Option<(algorithm::RunResult, String)> = None;
-    let mut errors = Vec::new();
-    for (name, start) in starts {
-        match algorithm::run(&ctx, start, blocks) {
-            Ok(r) if r.see_bits_per_joule.is_finite() => {
-                if best
-                    .as_ref()
-                    .is_none_or(|(b, _)| r.see_bits_per_joule > b.see_bits_per_joule)
-                {
-                    best = Some((r, name));
-                }
-            }
-            Ok(_) => errors.push(format!("{name}: no valid iterate")),
-            Err(e) => errors.push(format!("{name}: {e}")),
-        }
-    }
-    let Some((run, start)) = best else {
-        return Err(PlanError::NoValidPlan(errors.join("; ")));
+    let final_step = if s.joint_step {
+        Step5::Joint
+    } else {
+        Step5::Paper
     };
-    let plan = run.iterate.to_plan(&ctx);
+    let base = algorithm::RunOptions {
+        blocks,
+        step: final_step,
+        max_iterations: s.max_iterations,
+        tolerance: s.tolerance,
+        gap_start: algorithm::GAP_TOL_START,
+        name: String::new(),
+    };
+    // Plain Algorithm 1 (`joint_step: false`) stays the paper's: one grid, one step.
+    let coarse = (design == Design::Proposed && s.joint_step && warm_start.is_none())
+        .then(|| multilevel::factor(s, mission))
+        .flatten();
+    let finished = if let Some(p) = warm_start {
+        let st = Start {
+            name: "warm (current plan)".to_string(),
+            iterate: Iterate::from_plan(p),
+            step: final_step,
+        };
+        run_starts(&ctx, vec![st], &base, "", obs)?
+    } else if let Some(f) = coarse {
+        let (cs, cm) = multilevel::coarsen(s, mission, f);
+        let cctx = Context::new(&cs, cm);
+        let cstarts = starts(&cctx, design, obs)?
+            .into_iter()
+            .map(|(name, iterate)| Start {
+                name,
+                iterate,
+                step: final_step,
+            })
+            .collect();
+        let level = format!("{} s slots", cs.slot_s);
+        // The fine grid finishes the job: the coarse runs stop at a looser gain.
+        let cbase = algorithm::RunOptions {
+            tolerance: base.tolerance * COARSE_TOLERANCE_FACTOR,
+            ..base.clone()
+        };
+        let best = run_starts(&cctx, cstarts, &cbase, &level, obs)?;
+        let st = Start {
+            name: best.name,
+            iterate: algorithm::refined(&ctx, &best.run.iterate, f),
+            step: final_step,
+        };
+        // It starts near an optimum: its solves start tighter.
+        let fbase = algorithm::RunOptions {
+            gap_start: FINE_GAP_START,
+            ..base.clone()
+        };
+        run_starts(&ctx, vec![st], &fbase, "fine", obs)?
+    } else {
+        let st: Vec<Start> = starts(&ctx, design, obs)?
+            .into_iter()
+            .map(|(name, iterate)| Start {
+                name,
+                iterate,
+                step: final_step,
+            })
+            .collect();
+        run_starts(&ctx, st, &base, "", obs)?
+    };
+    let Finished { name: start, run } = finished;
+    finish(s, &ctx, mission, design, start, run)
+}
+
+/// The proposed design on the mission's own grid only, from the usual starts (no coarse
+/// grid): what `bench` times per outer iteration.
+pub fn plan_single_grid(s: &Scenario, obs: &dyn Observer) -> Result<PlanOutcome, PlanError> {
+    let mission = Mission::from_scenario(s);
+    let ctx = Context::new(s, mission.clone());
+    let step = if s.joint_step {
+        Step5::Joint
+    } else {
+        Step5::Paper
+    };
+    let base = algorithm::RunOptions {
+        blocks: Blocks {
+            schedule: true,
+            power: true,
+            trajectory: true,
+        },
+        step,
+        max_iterations: s.max_iterations,
+        tolerance: s.tolerance,
+        gap_start: algorithm::GAP_TOL_START,
+        name: String::new(),
+    };
+    let st = starts(&ctx, Design::Proposed, obs)?
+        .into_iter()
+        .take(1)
+        .map(|(name, iterate)| Start {
+            name,
+            iterate,
+            step,
+        })
+        .collect();
+    let Finished { name, run } = run_starts(&ctx, st, &base, "", obs)?;
+    finish(s, &ctx, &mission, Design::Proposed, name, run)
+}
+
+/// Validates and evaluates the plan of a finished run.
+fn finish(
+    s: &Scenario,
+    ctx: &Context,
+    mission: &Mission,
+    design: Design,
+    start: String,
+    run: algorithm::RunResult,
+) -> Result<PlanOutcome, PlanError> {
+    let plan = run.iterate.to_plan(ctx);
     let violations = validate_with(s, &plan, mission.final_velocity_mps);
     if !violations.is_empty() {
         return Err(PlanError::NoValidPlan(
@@ -206,7 +377,11 @@ pub fn plan_mission_warm(
 
 /// Initial iterates: trajectory plus uniform powers at the budgets, all slots receiving and
 /// forwarding (the first schedule LP picks lambda).
-fn starts(ctx: &Context, design: Design) -> Result<Vec<(String, Iterate)>, PlanError> {
+fn starts(
+    ctx: &Context,
+    design: Design,
+    obs: &dyn Observer,
+) -> Result<Vec<(String, Iterate)>, PlanError> {
     let s = ctx.scenario;
     let n = ctx.n();
     let with_powers = |traj: Trajectory| Iterate {
@@ -222,12 +397,12 @@ fn starts(ctx: &Context, design: Design) -> Result<Vec<(String, Iterate)>, PlanE
         if free && t.v[0].norm() <= s.v_max_mps && t.v[0].norm() > 0.0 {
             Ok(t)
         } else {
-            initial::project(ctx, &t.q)
+            initial::project(ctx, &t.q, obs)
         }
     };
     let circle = |laps: u32| -> Result<Option<Trajectory>, PlanError> {
         match initial::double_circular_waypoints(ctx, laps) {
-            Some(w) => initial::project(ctx, &w).map(Some),
+            Some(w) => initial::project(ctx, &w, obs).map(Some),
             None => Ok(None),
         }
     };

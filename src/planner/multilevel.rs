@@ -1,0 +1,152 @@
+//! The multilevel start: plan the mission on a coarse slot grid, where an outer iteration is
+//! several times cheaper and the climb of Algorithm 1 takes as many iterations, then carry the
+//! plan to the fine grid exactly and finish there.
+//!
+//! Holding a coarse slot's acceleration over its f fine slots reproduces the coarse positions
+//! and velocities at the coarse slot boundaries exactly (the kinematics of eq.
+//! location_va_relationship are exact for constant acceleration), and speed and acceleration
+//! stay within their limits between them (|v| is convex along a straight line in v). Powers
+//! and receive fractions are held per coarse slot, so budgets hold as averages; the repair
+//! then makes causality exact on the fine grid.
+
+use nalgebra::Vector2;
+
+use super::context::{Context, Iterate, Trajectory};
+use super::mission::Mission;
+use crate::model::Scenario;
+
+/// Fewest slots a coarse grid may have: below this the double circle does not fit.
+const MIN_COARSE_SLOTS: usize = 20;
+/// Longest coarse slot, s: coarser grids misjudge the channel along the path.
+const MAX_COARSE_SLOT_S: f64 = 5.0;
+
+/// The number of fine slots per coarse slot, or `None` when no coarse grid of at least
+/// [`MIN_COARSE_SLOTS`] slots of at most [`MAX_COARSE_SLOT_S`] divides the mission.
+pub fn factor(s: &Scenario, mission: &Mission) -> Option<usize> {
+    let n = mission.slots;
+    let max_f = (MAX_COARSE_SLOT_S / s.slot_s + 1e-9).floor() as usize;
+    (2..=max_f)
+        .rev()
+        .find(|&f| n % f == 0 && n / f >= MIN_COARSE_SLOTS)
+}
+
+/// The scenario and mission on the grid with slots `f` times longer.
+pub fn coarsen(s: &Scenario, mission: &Mission, f: usize) -> (Scenario, Mission) {
+    let mut cs = s.clone();
+    cs.slot_s = s.slot_s * f as f64;
+    let cm = Mission {
+        slots: mission.slots / f,
+        ..mission.clone()
+    };
+    (cs, cm)
+}
+
+/// The coarse iterate carried to the fine grid of `fine` (acceleration, powers and receive
+/// fractions held per coarse slot; positions and velocities integrated with the fine slot).
+pub fn refine(fine: &Context, coarse: &Iterate, f: usize) -> Iterate {
+    let dt = fine.scenario.slot_s;
+    let n = fine.n();
+    let mut q = Vec::with_capacity(n + 1);
+    let mut v = Vec::with_capacity(n + 1);
+    let mut a = Vec::with_capacity(n);
+    let nc = coarse.lambda.len();
+    let hold = |x: &[f64]| -> Vec<f64> { (0..n).map(|i| x[(i / f).min(nc - 1)]).collect() };
+    for c in 0..coarse.traj.a.len() {
+        // Start each coarse slot from its own boundary state, so rounding never accumulates.
+        let (mut qi, mut vi) = (coarse.traj.q[c], coarse.traj.v[c]);
+        let ac = coarse.traj.a[c];
+        for _ in 0..f {
+            q.push(qi);
+            v.push(vi);
+            a.push(ac);
+            qi += vi * dt + ac * (0.5 * dt * dt);
+            vi += ac * dt;
+        }
+    }
+    let last = |x: &[Vector2<f64>]| x.last().copied().unwrap_or_default();
+    q.push(last(&coarse.traj.q));
+    v.push(last(&coarse.traj.v));
+    Iterate {
+        traj: Trajectory { q, v, a },
+        ps_w: hold(&coarse.ps_w),
+        pr_w: hold(&coarse.pr_w),
+        lambda: hold(&coarse.lambda),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn refine_reproduces_the_coarse_states_and_holds_the_controls() {
+        let s = Scenario::paper();
+        let mission = Mission::from_scenario(&s);
+        let f = factor(&s, &mission).expect("300 slots divide");
+        assert_eq!(f, 5);
+        let (cs, cm) = coarsen(&s, &mission, f);
+        assert_eq!(cm.slots, 60);
+        assert_eq!(cs.slot_s, 5.0);
+        // A coarse trajectory with varying acceleration, integrated on the coarse grid.
+        let nc = cm.slots;
+        let dt = cs.slot_s;
+        let a: Vec<Vector2<f64>> = (0..nc)
+            .map(|c| Vector2::new((c as f64 * 0.3).sin(), (c as f64 * 0.7).cos()) * 2.0)
+            .collect();
+        let (mut q, mut v) = (vec![s.start_xy_m], vec![Vector2::new(25.0, 3.0)]);
+        for c in 0..nc {
+            q.push(q[c] + v[c] * dt + a[c] * (0.5 * dt * dt));
+            v.push(v[c] + a[c] * dt);
+        }
+        let coarse = Iterate {
+            traj: Trajectory { q, v, a },
+            ps_w: (0..nc).map(|c| c as f64 * 1e-4).collect(),
+            pr_w: (0..nc).map(|c| (nc - c) as f64 * 1e-4).collect(),
+            lambda: (0..nc).map(|c| if c < 30 { 1.0 } else { 0.25 }).collect(),
+        };
+        let fine_ctx = Context::new(&s, mission.clone());
+        let fine = refine(&fine_ctx, &coarse, f);
+        assert_eq!(fine.traj.q.len(), 301);
+        assert_eq!(fine.traj.a.len(), 300);
+        for c in 0..=nc {
+            assert!((fine.traj.q[c * f] - coarse.traj.q[c]).norm() < 1e-9);
+            assert!((fine.traj.v[c * f] - coarse.traj.v[c]).norm() < 1e-9);
+        }
+        // The fine kinematics hold exactly, slot by slot.
+        for i in 0..300 {
+            let (q0, v0, a0) = (fine.traj.q[i], fine.traj.v[i], fine.traj.a[i]);
+            let q1 = q0 + v0 * s.slot_s + a0 * (0.5 * s.slot_s * s.slot_s);
+            assert!((fine.traj.q[i + 1] - q1).norm() < 1e-8, "q at {i}");
+            assert!((fine.traj.v[i + 1] - (v0 + a0 * s.slot_s)).norm() < 1e-9);
+            assert_eq!(fine.lambda[i], coarse.lambda[i / f]);
+            assert_eq!(fine.ps_w[i], coarse.ps_w[i / f]);
+        }
+        let mean = |x: &[f64]| x.iter().sum::<f64>() / x.len() as f64;
+        assert!((mean(&fine.ps_w) - mean(&coarse.ps_w)).abs() < 1e-15);
+    }
+
+    #[test]
+    fn short_missions_and_prime_slot_counts_have_no_coarse_grid() {
+        let mut s = Scenario::paper();
+        s.horizon_s = 30.0;
+        assert_eq!(
+            factor(&s, &Mission::from_scenario(&s)),
+            None,
+            "at most 15 coarse slots"
+        );
+        s.horizon_s = 60.0;
+        assert_eq!(
+            factor(&s, &Mission::from_scenario(&s)),
+            Some(3),
+            "20 slots of 3 s"
+        );
+        s.horizon_s = 101.0;
+        assert_eq!(
+            factor(&s, &Mission::from_scenario(&s)),
+            None,
+            "101 is prime"
+        );
+        s.horizon_s = 100.0;
+        assert_eq!(factor(&s, &Mission::from_scenario(&s)), Some(5));
+    }
+}
