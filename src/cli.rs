@@ -11,8 +11,10 @@ use thiserror::Error;
 use crate::model::{validate::validate, Scenario};
 use crate::output::{human_summary, plan_report, write_outputs, OutputError};
 use crate::params::{load_scenario, set_parameter, to_yaml, ParamValue, ParamsError};
-use crate::planner::{plan, Design, PlanError, PlanOutcome};
+use crate::planner::observe::Work;
+use crate::planner::{plan_mission_observed, Design, Mission, PlanError, PlanOutcome};
 use crate::plot::{power_sweep_svg, SweepRow};
+use crate::profile::{work_name, Profile};
 
 /// `println!` for command output: a closed stdout (e.g. `| head`) ends the program quietly
 /// instead of panicking.
@@ -211,6 +213,19 @@ struct BenchArgs {
     /// Horizons for the cold-plan figures, s.
     #[arg(long, value_delimiter = ',', default_value = "100,300,450")]
     horizons: Vec<f64>,
+    /// Horizons (N slots of 1 s) for time per outer iteration against N; empty to skip.
+    #[arg(long, value_delimiter = ',', default_value = "100,300,500,700,900")]
+    scaling: Vec<f64>,
+    /// Skip the warm-replan figures (T = 300 s, eavesdropper moved 100 m).
+    #[arg(long)]
+    no_replan: bool,
+    /// Instead of the figures above: compare the default design with plain Algorithm 1
+    /// and DCF/wo on every scenario file (*.yaml) of DIR, e.g. bench/scenarios.
+    #[arg(long, value_name = "DIR")]
+    scenarios: Option<PathBuf>,
+    /// Scenarios planned at once with --scenarios (times are then per busy core).
+    #[arg(long, default_value_t = 1)]
+    jobs: usize,
 }
 
 /// Errors of the command line.
@@ -309,23 +324,65 @@ fn with_horizon(base: &Scenario, t: f64) -> Result<Scenario, CliError> {
 
 /// Plans and times one design.
 fn timed_plan(s: &Scenario, design: Design) -> Result<(PlanOutcome, f64), CliError> {
+    let (out, secs, _) = profiled_plan(s, design)?;
+    Ok((out, secs))
+}
+
+/// Plans one design, recording its convergence and where the time went.
+fn profiled_plan(s: &Scenario, design: Design) -> Result<(PlanOutcome, f64, Profile), CliError> {
+    let profile = Profile::new();
     let t0 = Instant::now();
-    let out = plan(s, design).map_err(|source| CliError::Plan {
-        design,
-        horizon_s: s.horizon_s,
-        source,
-    })?;
-    Ok((out, t0.elapsed().as_secs_f64()))
+    let out = plan_mission_observed(s, &Mission::from_scenario(s), design, None, &profile)
+        .map_err(|source| CliError::Plan {
+            design,
+            horizon_s: s.horizon_s,
+            source,
+        })?;
+    Ok((out, t0.elapsed().as_secs_f64(), profile))
+}
+
+/// Lines of where the time went: per kind of work, wall time, Clarabel's share, count and
+/// interior-point iterations.
+fn time_breakdown(profile: &Profile) -> Vec<String> {
+    let mut lines = vec![format!(
+        "{:<28} {:>6} {:>10} {:>10} {:>10} {:>8}",
+        "work", "count", "wall (s)", "solver (s)", "build (s)", "IPM/solve"
+    )];
+    for (w, t) in profile.totals() {
+        let solver = matches!(w, Work::Step(_));
+        lines.push(format!(
+            "{:<28} {:>6} {:>10.3} {:>10} {:>10} {:>8}",
+            work_name(w),
+            t.count,
+            t.wall_s,
+            if solver {
+                format!("{:.3}", t.solve_s)
+            } else {
+                "-".into()
+            },
+            if solver {
+                format!("{:.3}", t.wall_s - t.solve_s)
+            } else {
+                "-".into()
+            },
+            if solver && t.count > 0 {
+                format!("{:.1}", t.ipm_iterations as f64 / t.count as f64)
+            } else {
+                "-".into()
+            },
+        ));
+    }
+    lines
 }
 
 fn cmd_plan(a: PlanArgs) -> Result<(), CliError> {
     let s = scenario(&a.scenario)?;
-    let (out, secs) = timed_plan(&s, a.design)?;
+    let (out, secs, profile) = profiled_plan(&s, a.design)?;
     let violations: Vec<String> = validate(&s, &out.plan)
         .iter()
         .map(|v| v.to_string())
         .collect();
-    let report = plan_report(
+    let mut report = plan_report(
         a.design.name(),
         &s,
         &out.plan,
@@ -334,6 +391,7 @@ fn cmd_plan(a: PlanArgs) -> Result<(), CliError> {
         secs,
         &violations,
     );
+    report.convergence = profile.history();
     if let Some(dir) = &a.out {
         write_outputs(dir, &report, &s, &out.plan, &out.evaluation)?;
     }
@@ -345,9 +403,13 @@ fn cmd_plan(a: PlanArgs) -> Result<(), CliError> {
     } else {
         out!("{}", human_summary(&report));
         outln!("start:       {}", out.start);
+        outln!("where the time went (summed over threads):");
+        for line in time_breakdown(&profile) {
+            outln!("  {line}");
+        }
         if let Some(dir) = &a.out {
             outln!(
-                "wrote:       {}/{{plan.json,plan.csv,trajectory.svg,causality.svg}}",
+                "wrote:       {}/{{plan.json,plan.csv,trajectory.svg,causality.svg,convergence.svg}}",
                 dir.display()
             );
         }
@@ -530,6 +592,9 @@ fn cmd_bench(a: BenchArgs) -> Result<(), CliError> {
             "warning: debug build; run `cargo run --release -- bench` for meaningful figures"
         );
     }
+    if let Some(dir) = &a.scenarios {
+        return bench_scenarios(dir, a.jobs);
+    }
     let repeats = a.repeats.max(1);
     outln!("cold plans (proposed design, converged to tolerance), median of {repeats}:");
     outln!(
@@ -541,60 +606,184 @@ fn cmd_bench(a: BenchArgs) -> Result<(), CliError> {
         "s/iteration",
         "SEE kbit/J"
     );
+    let mut profiles = Vec::new();
     for &t in &a.horizons {
         let s = with_horizon(&Scenario::paper(), t)?;
         let mut times = Vec::new();
         let mut last = None;
         for _ in 0..repeats {
-            let (out, secs) = timed_plan(&s, Design::Proposed)?;
+            let (out, secs, profile) = profiled_plan(&s, Design::Proposed)?;
             times.push(secs);
-            last = Some(out);
+            last = Some((out, profile));
         }
-        let Some(out) = last else { continue };
+        let Some((out, profile)) = last else { continue };
         let med = median(times);
+        let iterations = profile.history().iter().filter(|p| p.iteration > 0).count();
         outln!(
             "{:>6} {:>6} {:>10.3} {:>8} {:>14.4} {:>12.3}",
             t,
             s.slots(),
             med,
-            out.iterations,
-            med / out.iterations.max(1) as f64,
+            iterations,
+            med / iterations.max(1) as f64,
             out.evaluation.see_bits_per_joule / 1e3
         );
+        profiles.push((t, profile));
     }
-    outln!("\nsubproblem solves at the initial point (double circle), median of {repeats}:");
+    outln!("(iters: outer iterations of every run, coarse grid and fine grid)");
+    for (t, profile) in &profiles {
+        outln!("\nwhere the time went, T = {t} s (last repeat, summed over threads):");
+        for line in time_breakdown(profile) {
+            outln!("  {line}");
+        }
+    }
+    if !a.scaling.is_empty() {
+        bench_scaling(&a.scaling)?;
+    }
+    if !a.no_replan {
+        bench_replan()?;
+    }
+    Ok(())
+}
+
+/// Time per outer iteration against N: plain Algorithm 1's iteration and the default
+/// design's fine-grid iteration, from the double-circle start, a fixed number of iterations.
+fn bench_scaling(horizons: &[f64]) -> Result<(), CliError> {
+    const ITERATIONS: u32 = 5;
+    outln!("\ntime per outer iteration against N ({ITERATIONS} iterations from the double circle, one grid):");
     outln!(
-        "{:>6} {:>6} {:>14} {:>14} {:>16} {:>12}",
-        "T (s)",
+        "{:>6} {:>14} {:>14} {:>16} {:>16}",
         "N",
-        "schedule (s)",
-        "power (s)",
-        "trajectory (s)",
-        "joint (s)"
+        "joint (s/it)",
+        "paper (s/it)",
+        "joint per slot",
+        "paper per slot"
     );
-    for t in [100.0, 200.0, 300.0, 450.0] {
-        let s = with_horizon(&Scenario::paper(), t)?;
-        let mut rows: Vec<[f64; 4]> = Vec::new();
-        for _ in 0..repeats {
-            let r =
-                crate::planner::bench::subproblem_times(&s).map_err(|source| CliError::Plan {
+    for &t in horizons {
+        let mut row = Vec::new();
+        for joint in [true, false] {
+            let mut s = with_horizon(&Scenario::paper(), t)?;
+            s.max_iterations = ITERATIONS;
+            s.joint_step = joint;
+            let profile = Profile::new();
+            let t0 = Instant::now();
+            let out = crate::planner::plan_single_grid(&s, &profile).map_err(|source| {
+                CliError::Plan {
                     design: Design::Proposed,
                     horizon_s: t,
                     source,
-                })?;
-            rows.push(r);
+                }
+            })?;
+            row.push(t0.elapsed().as_secs_f64() / out.iterations.max(1) as f64);
         }
-        let col = |k: usize| median(rows.iter().map(|r| r[k]).collect());
+        let n = with_horizon(&Scenario::paper(), t)?.slots();
         outln!(
-            "{:>6} {:>6} {:>14.4} {:>14.4} {:>16.4} {:>12.4}",
-            t,
-            s.slots(),
-            col(0),
-            col(1),
-            col(2),
-            col(3)
+            "{:>6} {:>14.4} {:>14.4} {:>13.3} ms {:>13.3} ms",
+            n,
+            row[0],
+            row[1],
+            row[0] / n as f64 * 1e3,
+            row[1] / n as f64 * 1e3
         );
     }
+    Ok(())
+}
+
+/// A warm replan at T = 300 s after the eavesdropper moves 100 m, against a cold plan of
+/// the same remaining mission.
+fn bench_replan() -> Result<(), CliError> {
+    let s = Scenario::paper();
+    outln!(
+        "\nwarm replans (T = {} s, eavesdropper moved 100 m, warm start capped at \
+         replan_max_iterations = {}):",
+        s.horizon_s,
+        s.replan_max_iterations
+    );
+    outln!(
+        "{:>8} {:>10} {:>12} {:>8} {:>12} {:>12} {:>12} {:>8}",
+        "at slot",
+        "remaining",
+        "warm (s)",
+        "iters",
+        "warm kbit/J",
+        "cold (s)",
+        "cold kbit/J",
+        "ratio"
+    );
+    for at in [10, 100] {
+        let r = crate::bench::warm_replan(&s, at, 100.0, s.replan_max_iterations)
+            .map_err(|e| CliError::Other(e.to_string()))?;
+        outln!(
+            "{:>8} {:>10} {:>12.3} {:>8} {:>12.3} {:>12.3} {:>12.3} {:>8.4}",
+            r.at_slot,
+            r.remaining_slots,
+            r.warm_time_s,
+            r.warm_iterations,
+            r.warm_bits_per_joule / 1e3,
+            r.cold_time_s,
+            r.cold_bits_per_joule / 1e3,
+            r.ratio
+        );
+    }
+    Ok(())
+}
+
+/// The default design against plain Algorithm 1 and DCF/wo on every scenario of `dir`.
+fn bench_scenarios(dir: &Path, jobs: usize) -> Result<(), CliError> {
+    let files = crate::bench::scenario_files(dir).map_err(|e| CliError::Other(e.to_string()))?;
+    outln!(
+        "{} scenarios of {}: default design vs plain Algorithm 1 (joint_step: false) and DCF/wo",
+        files.len(),
+        dir.display()
+    );
+    outln!(
+        "{:<8} {:>6} {:>3} {:>12} {:>12} {:>12} {:>9} {:>10} {:>10}",
+        "name",
+        "T (s)",
+        "K",
+        "default",
+        "algorithm 1",
+        "dcf",
+        "ratio",
+        "def. (s)",
+        "alg. 1 (s)"
+    );
+    let print = |r: &crate::bench::ScenarioRow| {
+        outln!(
+            "{:<8} {:>6} {:>3} {:>12.3} {:>12.3} {:>12.3} {:>9.4} {:>10.2} {:>10.2}",
+            r.name,
+            r.horizon_s,
+            r.eavesdroppers,
+            r.default_bits_per_joule / 1e3,
+            r.algorithm1_bits_per_joule / 1e3,
+            r.dcf_bits_per_joule / 1e3,
+            r.ratio_to_algorithm1,
+            r.default_time_s,
+            r.algorithm1_time_s
+        );
+    };
+    let rows = crate::bench::compare_scenarios(&files, jobs, &print)
+        .map_err(|e| CliError::Other(e.to_string()))?;
+    let ratios: Vec<f64> = rows.iter().map(|r| r.ratio_to_algorithm1).collect();
+    let below_dcf = rows
+        .iter()
+        .filter(|r| r.default_bits_per_joule < r.dcf_bits_per_joule)
+        .count();
+    let min = ratios.iter().copied().fold(f64::INFINITY, f64::min);
+    let below = ratios.iter().filter(|&&r| r < 0.995).count();
+    let time = |f: fn(&crate::bench::ScenarioRow) -> f64| median(rows.iter().map(f).collect());
+    outln!(
+        "\ndefault / algorithm 1: min {:.4}, median {:.4}, max {:.4}; {} of {} more than 0.5 % below; \
+         {} below DCF/wo; median time {:.2} s (default) vs {:.2} s (algorithm 1)",
+        min,
+        median(ratios.clone()),
+        ratios.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+        below,
+        rows.len(),
+        below_dcf,
+        time(|r| r.default_time_s),
+        time(|r| r.algorithm1_time_s)
+    );
     Ok(())
 }
 

@@ -5,6 +5,7 @@
 //! [`params`] the ROS 2 parameter files, [`output`] and [`plot`] the CLI's artefacts.
 
 pub mod bag;
+pub mod bench;
 pub mod cli;
 pub mod conic;
 pub mod engine;
@@ -14,5 +15,6 @@ pub mod output;
 pub mod params;
 pub mod planner;
 pub mod plot;
+pub mod profile;
 pub mod ros;
 pub mod ros_args;

@@ -123,6 +123,27 @@ pub struct PlanReport {
     pub start: StartState,
     /// One row per slot, n = 1..=N.
     pub slots: Vec<SlotRow>,
+    /// The planner's outer iterations with the SEE and elapsed time after each (every run:
+    /// each start on the coarse grid, then the fine grid), in the order they finished.
+    #[serde(default)]
+    pub convergence: Vec<ConvergencePoint>,
+}
+
+/// One outer iteration of one planner run.
+#[derive(Serialize, Deserialize, Debug, Clone, PartialEq)]
+pub struct ConvergencePoint {
+    /// The run: start, trajectory step and grid level.
+    pub run: String,
+    /// Slots of the run's grid.
+    pub slots: usize,
+    /// Outer iteration (0: the initial point).
+    pub iteration: u32,
+    /// SEE of the run's best valid iterate after it, bit/J, on the run's grid.
+    #[serde(deserialize_with = "f64_or_nan")]
+    pub see_bits_per_joule: f64,
+    /// Wall time since planning started, s.
+    #[serde(deserialize_with = "f64_or_nan")]
+    pub elapsed_s: f64,
 }
 
 /// serde_json writes a non-finite f64 (e.g. the infinite propulsion power of a stalled
@@ -205,6 +226,7 @@ pub fn plan_report(
             vy_mps: v0.y,
         },
         slots,
+        convergence: Vec::new(),
     }
 }
 
@@ -348,6 +370,19 @@ pub fn write_outputs(
         source,
     })?;
 
+    let convergence_path = path("convergence.svg");
+    let convergence = plot::convergence_svg(
+        &report.convergence,
+        &format!(
+            "Convergence, {} design, T = {} s",
+            report.design, report.horizon_s
+        ),
+    )
+    .map_err(|source| OutputError::Plot {
+        path: convergence_path.clone(),
+        source,
+    })?;
+
     fs::create_dir_all(dir).map_err(|source| OutputError::Io {
         path: dir.to_owned(),
         source,
@@ -357,6 +392,7 @@ pub fn write_outputs(
         (csv_path, csv.as_slice()),
         (trajectory_path, trajectory.as_bytes()),
         (causality_path, causality.as_bytes()),
+        (convergence_path, convergence.as_bytes()),
     ] {
         write_atomically(&target, bytes).map_err(|source| OutputError::Io {
             path: target,

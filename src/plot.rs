@@ -1,7 +1,7 @@
 //! SVG figures of a plan, drawn with plotters' SVG backend into a `String`.
 //!
 //! [`trajectory_svg`] follows the paper's Fig. 3, [`causality_svg`] Fig. 5 and
-//! [`power_sweep_svg`] Fig. 4. Text is written as SVG `<text>` elements, so no system fonts
+//! [`power_sweep_svg`] Fig. 4; [`convergence_svg`] shows how the planner got there. Text is written as SVG `<text>` elements, so no system fonts
 //! are needed (plotters is built without its `ttf` feature; layout uses its estimated glyph
 //! sizes, which is all an SVG viewer needs).
 //!
@@ -17,6 +17,7 @@ use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
 use crate::model::{Evaluation, Plan, Scenario};
+use crate::output::ConvergencePoint;
 
 /// A figure could not be drawn.
 #[derive(Debug, Error)]
@@ -321,6 +322,79 @@ pub fn power_sweep_svg(rows: &[SweepRow], title: &str) -> Result<String, PlotErr
         }
         // SEE grows with the source budget in the paper's Fig. 4: keep the legend upper left.
         draw_legend(&mut chart, SeriesLabelPosition::UpperLeft)?;
+        root.present()?;
+    }
+    Ok(svg)
+}
+
+/// Convergence of the planner: SEE against outer iteration (left) and against elapsed time
+/// (right), one line per run (each start on the coarse grid, then the fine grid). The SEE of a
+/// coarse run is the model's on its own grid.
+pub fn convergence_svg(points: &[ConvergencePoint], title: &str) -> Result<String, PlotError> {
+    let mut runs: Vec<&str> = Vec::new();
+    for p in points {
+        if !runs.contains(&p.run.as_str()) {
+            runs.push(&p.run);
+        }
+    }
+    // The initial points of cold runs can be far below zero; start the axis at zero.
+    let finite = || points.iter().filter(|p| p.see_bits_per_joule.is_finite());
+    let top = finite()
+        .map(|p| p.see_bits_per_joule / 1e3)
+        .fold(0.0, f64::max);
+    let top = if top > 0.0 { top * 1.08 } else { 1.0 };
+    let last_it = points.iter().map(|p| p.iteration).max().unwrap_or(1).max(1) as f64;
+    let last_t = finite().map(|p| p.elapsed_s).fold(0.0, f64::max).max(1e-3);
+
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (1200, 500)).into_drawing_area();
+        root.fill(&WHITE)?;
+        let area = titled_area(&root, title)?;
+        let panels = area.split_evenly((1, 2));
+        for (k, panel) in panels.iter().enumerate() {
+            let x_max = if k == 0 { last_it } else { last_t * 1.02 };
+            let mut chart = ChartBuilder::on(panel)
+                .margin(5)
+                .x_label_area_size(X_LABEL_AREA_PX)
+                .y_label_area_size(Y_LABEL_AREA_PX)
+                .build_cartesian_2d(0.0..x_max, 0.0..top)?;
+            chart
+                .configure_mesh()
+                .x_desc(if k == 0 {
+                    "outer iteration"
+                } else {
+                    "elapsed (s)"
+                })
+                .y_desc("SEE (kbit/J)")
+                .x_label_formatter(&tick)
+                .y_label_formatter(&tick)
+                .label_style((FONT, 14))
+                .draw()?;
+            for (i, run) in runs.iter().enumerate() {
+                let colour = SERIES_COLOURS[i % SERIES_COLOURS.len()];
+                let line: Vec<(f64, f64)> = finite()
+                    .filter(|p| p.run == *run)
+                    .map(|p| {
+                        let x = if k == 0 {
+                            f64::from(p.iteration)
+                        } else {
+                            p.elapsed_s
+                        };
+                        (x, (p.see_bits_per_joule / 1e3).max(0.0))
+                    })
+                    .collect();
+                let series = chart.draw_series(LineSeries::new(line, colour.stroke_width(2)))?;
+                if k == 0 {
+                    series.label(*run).legend(move |(x, y)| {
+                        PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2))
+                    });
+                }
+            }
+            if k == 0 {
+                draw_legend(&mut chart, SeriesLabelPosition::LowerRight)?;
+            }
+        }
         root.present()?;
     }
     Ok(svg)

@@ -94,6 +94,7 @@ fn report_json_has_exactly_the_required_keys() {
             "violations",
             "start",
             "slots",
+            "convergence",
         ])
     );
     assert_eq!(
@@ -289,7 +290,7 @@ fn texts(svg: &str) -> Vec<String> {
 }
 
 #[test]
-fn write_outputs_creates_the_four_files_and_no_temporaries() {
+fn write_outputs_creates_the_five_files_and_no_temporaries() {
     let (s, plan) = plan();
     let (eval, report) = report_of(&s, &plan);
     let tmp = tempfile::tempdir().unwrap();
@@ -303,7 +304,13 @@ fn write_outputs_creates_the_four_files_and_no_temporaries() {
     names.sort();
     assert_eq!(
         names,
-        ["causality.svg", "plan.csv", "plan.json", "trajectory.svg"]
+        [
+            "causality.svg",
+            "convergence.svg",
+            "plan.csv",
+            "plan.json",
+            "trajectory.svg"
+        ]
     );
 
     let back: PlanReport =
@@ -343,7 +350,7 @@ fn write_outputs_creates_the_four_files_and_no_temporaries() {
 
     // A second run over the same directory replaces the files in place.
     write_outputs(&dir, &report, &s, &plan, &eval).unwrap();
-    assert_eq!(fs::read_dir(&dir).unwrap().count(), 4);
+    assert_eq!(fs::read_dir(&dir).unwrap().count(), 5);
 }
 
 #[test]
@@ -406,4 +413,41 @@ fn power_sweep_names_every_series() {
         );
     }
     assert!(power_sweep_svg(&[], "empty").unwrap().contains("<text"));
+}
+
+#[test]
+fn convergence_figure_names_every_run_and_both_axes() {
+    use relay_planner::output::ConvergencePoint;
+    use relay_planner::plot::convergence_svg;
+    let mut points = Vec::new();
+    for (run, n) in [("double circle (5 s slots)", 60), ("fine", 300)] {
+        for i in 0..5u32 {
+            points.push(ConvergencePoint {
+                run: run.to_string(),
+                slots: n,
+                iteration: i,
+                see_bits_per_joule: 1e4 + 1e3 * f64::from(i),
+                elapsed_s: 0.1 * f64::from(i),
+            });
+        }
+    }
+    // An initial point far below zero and a non-finite one must not break the figure.
+    points[0].see_bits_per_joule = -5e3;
+    points[1].see_bits_per_joule = f64::NAN;
+    let svg = convergence_svg(&points, "Convergence").unwrap();
+    assert_svg(&svg);
+    let labels = texts(&svg);
+    for name in [
+        "double circle (5 s slots)",
+        "fine",
+        "outer iteration",
+        "elapsed (s)",
+        "Convergence",
+    ] {
+        assert!(
+            labels.iter().any(|t| t == name),
+            "missing {name:?} in {labels:?}"
+        );
+    }
+    assert!(convergence_svg(&[], "empty").unwrap().contains("<text"));
 }

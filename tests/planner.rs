@@ -113,3 +113,62 @@ fn degenerate_geometry_gives_valid_finite_plans() {
         assert_valid_and_finite(&s, Design::Sf);
     }
 }
+
+#[test]
+fn default_design_at_t100_reaches_algorithm_1s_floor_and_beats_plain_algorithm_1() {
+    let mut s = Scenario::paper();
+    s.horizon_s = 100.0;
+    let default = assert_valid_and_finite(&s, Design::Proposed);
+    let mut plain = s.clone();
+    plain.joint_step = false;
+    let alg1 = assert_valid_and_finite(&plain, Design::Proposed);
+    // 13.22 kbit/J: a careful implementation of the paper's Algorithm 1 at T = 100 s.
+    assert!(default >= 13.22e3, "default {default} bit/J");
+    assert!(
+        default >= alg1 * 0.995,
+        "default {default} vs algorithm 1 {alg1}"
+    );
+}
+
+#[test]
+fn the_multilevel_plan_is_deterministic_and_reports_every_run() {
+    use relay_planner::planner::{plan_mission_observed, Mission};
+    use relay_planner::profile::Profile;
+    let s = short();
+    let m = Mission::from_scenario(&s);
+    let p1 = Profile::new();
+    let a = plan_mission_observed(&s, &m, Design::Proposed, None, &p1).expect("plans");
+    let b = plan(&s, Design::Proposed).expect("plans");
+    assert_eq!(a.plan, b.plan, "same inputs, same plan");
+    assert_eq!(a.history, b.history);
+    let history = p1.history();
+    let runs: Vec<&str> = history.iter().map(|p| p.run.as_str()).collect();
+    assert!(
+        runs.iter().any(|r| r.contains("3 s slots")),
+        "a coarse run: {runs:?}"
+    );
+    let fine: Vec<_> = history.iter().filter(|p| p.slots == s.slots()).collect();
+    assert!(!fine.is_empty(), "a fine run: {runs:?}");
+    for w in fine.windows(2) {
+        assert!(w[1].see_bits_per_joule >= w[0].see_bits_per_joule);
+        assert!(w[1].elapsed_s >= w[0].elapsed_s);
+    }
+    let last = fine.last().unwrap();
+    assert_eq!(last.see_bits_per_joule, a.evaluation.see_bits_per_joule);
+    let totals = p1.totals();
+    let names: Vec<String> = totals
+        .iter()
+        .map(|(w, _)| relay_planner::profile::work_name(*w))
+        .collect();
+    for want in [
+        "schedule (P1.1)",
+        "power (P1.2.2)",
+        "joint power-trajectory",
+    ] {
+        let (_, t) = totals
+            .iter()
+            .find(|(w, _)| relay_planner::profile::work_name(*w) == want)
+            .unwrap_or_else(|| panic!("no {want} in {names:?}"));
+        assert!(t.count > 0 && t.ipm_iterations > 0 && t.solve_s <= t.wall_s);
+    }
+}

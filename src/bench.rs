@@ -1,0 +1,206 @@
+//! The figures behind `relay_planner bench`: cold plans with where their time goes, time per
+//! outer iteration against N, one and two threads, warm replans after an eavesdropper move,
+//! and the default design against plain Algorithm 1 on a set of random scenarios.
+
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use nalgebra::Vector2;
+use rayon::prelude::*;
+use serde::Serialize;
+use thiserror::Error;
+
+use crate::model::Scenario;
+use crate::params::{load_scenario, ParamsError};
+use crate::planner::{
+    plan_mission_observed, plan_mission_warm, Design, Mission, PlanError, Silent,
+};
+
+/// Why a benchmark could not run.
+#[derive(Debug, Error)]
+pub enum BenchError {
+    #[error(transparent)]
+    Params(#[from] ParamsError),
+    #[error("{what}: {source}")]
+    Plan {
+        what: String,
+        #[source]
+        source: PlanError,
+    },
+    #[error("{path}: {source}")]
+    Io {
+        path: PathBuf,
+        #[source]
+        source: std::io::Error,
+    },
+    #[error("{path}: no scenario files (*.yaml)")]
+    Empty { path: PathBuf },
+    #[error("thread pool: {0}")]
+    Pool(String),
+}
+
+/// One scenario of the comparison.
+#[derive(Debug, Clone, Serialize)]
+pub struct ScenarioRow {
+    pub name: String,
+    pub horizon_s: f64,
+    pub eavesdroppers: usize,
+    /// SEE of the default design, plain Algorithm 1 (`joint_step: false`) and DCF/wo, bit/J.
+    pub default_bits_per_joule: f64,
+    pub algorithm1_bits_per_joule: f64,
+    pub dcf_bits_per_joule: f64,
+    /// Default over plain Algorithm 1.
+    pub ratio_to_algorithm1: f64,
+    pub default_time_s: f64,
+    pub algorithm1_time_s: f64,
+}
+
+fn plan_timed(s: &Scenario, design: Design, what: &str) -> Result<(f64, f64), BenchError> {
+    let t0 = Instant::now();
+    let out = plan_mission_observed(s, &Mission::from_scenario(s), design, None, &Silent).map_err(
+        |source| BenchError::Plan {
+            what: what.to_string(),
+            source,
+        },
+    )?;
+    Ok((
+        out.evaluation.see_bits_per_joule,
+        t0.elapsed().as_secs_f64(),
+    ))
+}
+
+/// The scenario files of `dir` (`*.yaml`), sorted by name.
+pub fn scenario_files(dir: &Path) -> Result<Vec<PathBuf>, BenchError> {
+    let io = |source| BenchError::Io {
+        path: dir.to_owned(),
+        source,
+    };
+    let mut files: Vec<PathBuf> = std::fs::read_dir(dir)
+        .map_err(io)?
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|x| x == "yaml"))
+        .collect();
+    files.sort();
+    if files.is_empty() {
+        return Err(BenchError::Empty {
+            path: dir.to_owned(),
+        });
+    }
+    Ok(files)
+}
+
+/// Plans every scenario file with the default design, plain Algorithm 1 and DCF/wo, `jobs`
+/// scenarios at a time; rows in file order.
+pub fn compare_scenarios(
+    files: &[PathBuf],
+    jobs: usize,
+    on_row: &(dyn Fn(&ScenarioRow) + Sync),
+) -> Result<Vec<ScenarioRow>, BenchError> {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(jobs.max(1))
+        .build()
+        .map_err(|e| BenchError::Pool(e.to_string()))?;
+    pool.install(|| {
+        files
+            .par_iter()
+            .map(|path| {
+                let base = load_scenario(path)?;
+                let name = path
+                    .file_stem()
+                    .map(|s| s.to_string_lossy().into_owned())
+                    .unwrap_or_default();
+                let mut default = base.clone();
+                default.joint_step = true;
+                let mut alg1 = base.clone();
+                alg1.joint_step = false;
+                let what = |d: &str| format!("{} ({d})", path.display());
+                let (see_d, t_d) = plan_timed(&default, Design::Proposed, &what("default"))?;
+                let (see_a, t_a) = plan_timed(&alg1, Design::Proposed, &what("algorithm 1"))?;
+                let (see_c, _) = plan_timed(&base, Design::Dcf, &what("dcf"))?;
+                let row = ScenarioRow {
+                    name,
+                    horizon_s: base.horizon_s,
+                    eavesdroppers: base.eavesdroppers_xy_m.len(),
+                    default_bits_per_joule: see_d,
+                    algorithm1_bits_per_joule: see_a,
+                    dcf_bits_per_joule: see_c,
+                    ratio_to_algorithm1: see_d / see_a,
+                    default_time_s: t_d,
+                    algorithm1_time_s: t_a,
+                };
+                on_row(&row);
+                Ok(row)
+            })
+            .collect()
+    })
+}
+
+/// A warm replan after the (first) eavesdropper moves `move_m` metres (along +x), from the
+/// state at slot `at_slot` of a cold plan, against a cold plan of the same remaining mission.
+#[derive(Debug, Clone, Serialize)]
+pub struct ReplanRow {
+    pub horizon_s: f64,
+    pub at_slot: usize,
+    pub remaining_slots: usize,
+    pub warm_time_s: f64,
+    pub warm_iterations: u32,
+    pub warm_bits_per_joule: f64,
+    pub cold_time_s: f64,
+    pub cold_bits_per_joule: f64,
+    /// Warm over cold.
+    pub ratio: f64,
+}
+
+/// Measures one warm replan (see [`ReplanRow`]).
+pub fn warm_replan(
+    s: &Scenario,
+    at_slot: usize,
+    move_m: f64,
+    warm_iterations: u32,
+) -> Result<ReplanRow, BenchError> {
+    let err = |what: &str| {
+        let what = what.to_string();
+        move |source| BenchError::Plan { what, source }
+    };
+    let first = plan_mission_warm(s, &Mission::from_scenario(s), Design::Proposed, None)
+        .map_err(err("initial plan"))?;
+    let p = &first.plan;
+    let mut moved = s.clone();
+    if let Some(e) = moved.eavesdroppers_xy_m.first_mut() {
+        *e += Vector2::new(move_m, 0.0);
+    }
+    let n = p.slots();
+    let at = at_slot.min(n.saturating_sub(2));
+    let mission = Mission {
+        slots: n - at,
+        start_xy_m: p.position_m[at],
+        start_velocity_mps: Some(p.velocity_mps[at]),
+        final_xy_m: s.final_xy_m,
+        final_velocity_mps: Some(p.velocity_mps[n]),
+        initial_buffer_bits: first.evaluation.slots[..at]
+            .last()
+            .map_or(0.0, |sl| sl.buffer_bits),
+    };
+    let rest = p.tail(at, mission.initial_buffer_bits);
+    let mut warm_s = moved.clone();
+    warm_s.max_iterations = warm_iterations;
+    let t0 = Instant::now();
+    let warm = plan_mission_warm(&warm_s, &mission, Design::Proposed, Some(&rest))
+        .map_err(err("warm replan"))?;
+    let warm_time_s = t0.elapsed().as_secs_f64();
+    let t0 = Instant::now();
+    let cold =
+        plan_mission_warm(&moved, &mission, Design::Proposed, None).map_err(err("cold replan"))?;
+    let cold_time_s = t0.elapsed().as_secs_f64();
+    Ok(ReplanRow {
+        horizon_s: s.horizon_s,
+        at_slot: at,
+        remaining_slots: mission.slots,
+        warm_time_s,
+        warm_iterations: warm.iterations,
+        warm_bits_per_joule: warm.evaluation.see_bits_per_joule,
+        cold_time_s,
+        cold_bits_per_joule: cold.evaluation.see_bits_per_joule,
+        ratio: warm.evaluation.see_bits_per_joule / cold.evaluation.see_bits_per_joule,
+    })
+}
