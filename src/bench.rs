@@ -181,6 +181,9 @@ pub fn warm_replan(
             .last()
             .map_or(0.0, |sl| sl.buffer_bits),
     };
+    // The scenario of the remaining mission, as the engine builds it for a replan.
+    moved.horizon_s = mission.slots as f64 * s.slot_s;
+    moved.start_xy_m = mission.start_xy_m;
     let rest = p.tail(at, mission.initial_buffer_bits);
     let mut warm_s = moved.clone();
     warm_s.max_iterations = warm_iterations;

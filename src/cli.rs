@@ -213,9 +213,12 @@ struct BenchArgs {
     /// Horizons for the cold-plan figures, s.
     #[arg(long, value_delimiter = ',', default_value = "100,300,450")]
     horizons: Vec<f64>,
-    /// Horizons (N slots of 1 s) for time per outer iteration against N; empty to skip.
+    /// Horizons (N slots of 1 s) for time per outer iteration against N.
     #[arg(long, value_delimiter = ',', default_value = "100,300,500,700,900")]
     scaling: Vec<f64>,
+    /// Skip the time-per-iteration figures.
+    #[arg(long)]
+    no_scaling: bool,
     /// Skip the warm-replan figures (T = 300 s, eavesdropper moved 100 m).
     #[arg(long)]
     no_replan: bool,
@@ -637,7 +640,7 @@ fn cmd_bench(a: BenchArgs) -> Result<(), CliError> {
             outln!("  {line}");
         }
     }
-    if !a.scaling.is_empty() {
+    if !a.no_scaling {
         bench_scaling(&a.scaling)?;
     }
     if !a.no_replan {
