@@ -274,11 +274,15 @@ fn slow_solves_start_replans_further_ahead() {
         panic!("no start-up request")
     };
     let result = relay_planner::engine::solve(&req);
-    // A 3 s start-up solve of `iters` outer iterations: a replan (capped at
-    // replan_max_iterations = 20) is expected to take 3 / iters * 20 s; it leads by 1.5 times
-    // that, in slots.
-    let iters = result.as_ref().map(|o| o.iterations).expect("plans");
-    let lead = (1.5 * 3.0 / f64::from(iters) * 20.0).ceil() as u32;
+    // A 3 s start-up solve of `iters` outer iterations on the mission's grid (the coarse
+    // grid's counted by their share of slots): a replan (capped at replan_max_iterations =
+    // 20) is expected to take 3 / iters * 20 s; it leads by 1.5 times that, in slots.
+    let iters = result
+        .as_ref()
+        .map(|o| o.equivalent_iterations)
+        .expect("plans");
+    assert!(iters > 1.0);
+    let lead = (1.5 * 3.0 / iters * 20.0).ceil() as u32;
     assert!(lead > 1);
     e.handle(
         0.0,

@@ -574,8 +574,11 @@ impl Engine {
         // Lead for the next replan: the time of a replan at the last solve's pace per outer
         // iteration, with a margin, in slots.
         let dt = self.wanted.slot_s;
-        let iterations = result.as_ref().map_or(1, |o| o.iterations.max(1));
-        let per_iteration_s = solve_time_s / f64::from(iterations);
+        // A multilevel plan's work counts in iterations on the mission's grid.
+        let iterations = result
+            .as_ref()
+            .map_or(1.0, |o| o.equivalent_iterations.max(1.0));
+        let per_iteration_s = solve_time_s / iterations;
         let expected_s = per_iteration_s * f64::from(self.wanted.replan_max_iterations);
         self.lead_slots = ((1.5 * expected_s / dt).ceil() as u32).clamp(1, 1000);
         let outcome = match result {

@@ -48,6 +48,15 @@ pub struct RunOptions {
 const SCHEDULE_REJECTIONS: u32 = 3;
 const SCHEDULE_RETRY: u32 = 5;
 
+/// Momentum of the joint step: after an accepted plain step the next one is linearised at
+/// `cur + beta (cur - previous)` with beta = MOMENTUM_START, doubled after each accepted
+/// step up to MOMENTUM_MAX. The SCA tail converges linearly (each gain about 0.87 of the
+/// last at T = 100 s), along a steady direction; linearising ahead of it takes longer
+/// steps. Every bound of the joint step is valid at any linearisation point, so the step
+/// stays a safe candidate, judged like any other.
+const MOMENTUM_START: f64 = 1.0;
+const MOMENTUM_MAX: f64 = 4.0;
+
 /// Result of one run of the alternating algorithm.
 #[derive(Debug, Clone)]
 pub struct RunResult {
@@ -149,8 +158,28 @@ pub fn score(ctx: &Context, it: &Iterate) -> Option<f64> {
     if !validate_with(ctx.scenario, &plan, final_v).is_empty() {
         return None;
     }
-    let see = evaluate(ctx.scenario, &plan).see_bits_per_joule;
+    let see = if ctx.propulsion_samples > 1 {
+        evaluate(ctx.scenario, &plan).secrecy_bits / sampled_energy_j(ctx, it)
+    } else {
+        evaluate(ctx.scenario, &plan).see_bits_per_joule
+    };
     see.is_finite().then_some(see)
+}
+
+/// Propulsion energy of a coarse trajectory flown with its accelerations held, summed over
+/// the `propulsion_samples` fine slots of each coarse slot, J: exactly the energy of the plan
+/// it becomes on the fine grid (`multilevel::refine`).
+fn sampled_energy_j(ctx: &Context, it: &Iterate) -> f64 {
+    let f = ctx.propulsion_samples;
+    let dt = ctx.scenario.slot_s / f as f64;
+    let mut e = 0.0;
+    for (v, a) in it.traj.v.iter().zip(&it.traj.a) {
+        for k in 0..f {
+            let vk = v + a * (k as f64 * dt);
+            e += crate::model::energy::propulsion_power_w(ctx.scenario, &vk, a) * dt;
+        }
+    }
+    e
 }
 
 /// A coarse iterate carried to the fine grid `fine` and repaired there.
@@ -272,6 +301,33 @@ fn reattach(ctx: &Context, moved: Iterate, rd_floor: &[f64], obs: &dyn Observer)
     vec![capped, kept]
 }
 
+/// `cur + beta (cur - prev)`, powers clamped at zero: a linearisation point ahead of the
+/// iterate along its last move (the surrogates are valid bounds at any point).
+fn extrapolated(cur: &Iterate, prev: &Iterate, beta: f64) -> Iterate {
+    let v2 = |a: &[nalgebra::Vector2<f64>], b: &[nalgebra::Vector2<f64>]| {
+        a.iter()
+            .zip(b)
+            .map(|(x, y)| x + (x - y) * beta)
+            .collect::<Vec<_>>()
+    };
+    let p = |a: &[f64], b: &[f64]| {
+        a.iter()
+            .zip(b)
+            .map(|(x, y)| (x + (x - y) * beta).max(0.0))
+            .collect::<Vec<_>>()
+    };
+    Iterate {
+        traj: super::context::Trajectory {
+            q: v2(&cur.traj.q, &prev.traj.q),
+            v: v2(&cur.traj.v, &prev.traj.v),
+            a: v2(&cur.traj.a, &prev.traj.a),
+        },
+        ps_w: p(&cur.ps_w, &prev.ps_w),
+        pr_w: p(&cur.pr_w, &prev.pr_w),
+        lambda: cur.lambda.clone(),
+    }
+}
+
 /// Runs Algorithm 1 (or the blocks asked for) from `start` until the relative SEE gain of an
 /// outer iteration is below the tolerance at the tightest solver accuracy, or the iteration
 /// cap is reached. The SEE never drops: every step is accepted only if the model's SEE of the
@@ -301,6 +357,8 @@ pub fn run(
     let mut iterations = 0;
     let mut gap = opts.gap_start.max(GAP_TOL_END);
     let mut rejected_schedules = 0u32;
+    let mut beta = 0.0;
+    let mut momentum_base: Option<Iterate> = None;
     while iterations < opts.max_iterations {
         iterations += 1;
         let before = see;
@@ -339,10 +397,20 @@ pub fn run(
             let mu = see * ctx.units.power_w / s.bandwidth_hz;
             match opts.step {
                 Step5::Joint => {
+                    let base = cur.clone();
+                    // Momentum: linearise ahead of the iterate along its last move while
+                    // that pays; a rejected step drops it until a plain step is accepted.
+                    let ahead = match &momentum_base {
+                        Some(prev) if beta > 0.0 && prev.lambda == cur.lambda => {
+                            Some(extrapolated(&cur, prev, beta))
+                        }
+                        _ => None,
+                    };
+                    let at = ahead.as_ref().unwrap_or(&base);
                     let r = observed(obs, Subproblem::Joint, &mut sol.joint, |sv| {
-                        joint::step(sv, ctx, &cur, mu)
+                        joint::step(sv, ctx, at, mu)
                     });
-                    if let Ok(step) = r {
+                    let accepted = r.is_ok_and(|step| {
                         let moved = Iterate {
                             traj: step.traj,
                             ps_w: step.ps_w,
@@ -350,8 +418,14 @@ pub fn run(
                             lambda: cur.lambda.clone(),
                         };
                         let cands = reattach(ctx, moved, &step.rd_floor, obs);
-                        accept_best(ctx, &mut cur, &mut see, cands, obs);
-                    }
+                        accept_best(ctx, &mut cur, &mut see, cands, obs)
+                    });
+                    beta = match (ahead.is_some(), accepted) {
+                        (true, true) => (beta * 2.0).min(MOMENTUM_MAX),
+                        (false, true) => MOMENTUM_START,
+                        (_, false) => 0.0,
+                    };
+                    momentum_base = Some(base);
                 }
                 Step5::Paper => {
                     let se = se_rates(ctx, &cur.ps_w);

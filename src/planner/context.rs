@@ -21,6 +21,10 @@ pub struct Context<'a> {
     pub bits_per_rate: f64,
     /// Initial relay buffer in rate units (bit/s/Hz slots).
     pub buffer0: f64,
+    /// Propulsion samples per slot: on a coarse grid (the multilevel start) the fine slots of
+    /// a coarse slot, whose velocities the held acceleration gives; 1 otherwise. The
+    /// propulsion energy of the trajectory steps and of the score is summed over them.
+    pub propulsion_samples: usize,
 }
 
 impl<'a> Context<'a> {
@@ -40,7 +44,14 @@ impl<'a> Context<'a> {
             units,
             mission,
             scenario,
+            propulsion_samples: 1,
         }
+    }
+
+    /// This context with `samples` propulsion samples per slot.
+    pub fn with_propulsion_samples(mut self, samples: usize) -> Self {
+        self.propulsion_samples = samples.max(1);
+        self
     }
 
     /// Number of slots N.

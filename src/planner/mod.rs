@@ -103,8 +103,14 @@ pub struct PlanOutcome {
     pub design: Design,
     pub plan: Plan,
     pub evaluation: Evaluation,
-    /// Outer iterations of the run that produced the plan.
+    /// Outer iterations of the run that produced the plan (on the mission's grid).
     pub iterations: u32,
+    /// The work behind the plan in outer iterations on the mission's grid: iterations times
+    /// slots over N, summed along a chain of runs (coarse, then fine), the longest of the
+    /// chains that ran in parallel. A coarse iteration costs about its share of slots, so
+    /// solve time over this estimates one iteration on the mission's grid, which is what a
+    /// warm replan runs.
+    pub equivalent_iterations: f64,
     /// SEE (bit/J) after each outer iteration of that run.
     pub history: Vec<f64>,
     /// Which start the plan came from.
@@ -157,6 +163,8 @@ struct Start {
 struct Finished {
     name: String,
     run: algorithm::RunResult,
+    /// Outer iterations times slots along the longest chain of runs that led here.
+    slot_iterations: f64,
 }
 
 /// Runs every start (in parallel), keeping the best finite result; ties go to the earlier
@@ -188,6 +196,11 @@ fn run_starts(
         .collect();
     let mut best: Option<Finished> = None;
     let mut errors = Vec::new();
+    let slot_iterations: f64 = results
+        .iter()
+        .filter_map(|(_, r)| r.as_ref().ok())
+        .map(|r| f64::from(r.iterations) * ctx.n() as f64)
+        .fold(0.0, f64::max);
     for (name, r) in results {
         match r {
             Ok(r) if r.see_bits_per_joule.is_finite() => {
@@ -195,7 +208,11 @@ fn run_starts(
                     .as_ref()
                     .is_none_or(|b| r.see_bits_per_joule > b.run.see_bits_per_joule)
                 {
-                    best = Some(Finished { name, run: r });
+                    best = Some(Finished {
+                        name,
+                        run: r,
+                        slot_iterations,
+                    });
                 }
             }
             Ok(_) => errors.push(format!("{name}: no valid iterate")),
@@ -209,6 +226,87 @@ fn run_starts(
 const COARSE_TOLERANCE_FACTOR: f64 = 10.0;
 /// Gap tolerance of the fine grid's first solves after a coarse start.
 const FINE_GAP_START: f64 = 1e-6;
+
+/// The coarse models a multilevel plan explores, each on its own thread: propulsion at each
+/// coarse slot's first velocity (it misjudges the speed dips of turns, yet often finds the
+/// better basin), and propulsion summed over the fine slots (exact energy, lossless transfer).
+const COARSE_MODELS: [(&str, bool); 2] = [("coarse energy", false), ("fine energy", true)];
+
+/// The multilevel start (module `multilevel`): for each coarse model, every start runs on the
+/// grid with `f` fine slots per slot, the best is carried to the mission's grid and finished
+/// there; the best finished plan is kept (ties to the earlier model).
+fn multilevel_plan(
+    ctx: &Context,
+    f: usize,
+    design: Design,
+    base: &algorithm::RunOptions,
+    obs: &dyn Observer,
+) -> Result<Finished, PlanError> {
+    use rayon::prelude::*;
+    let (cs, cm) = multilevel::coarsen(ctx.scenario, &ctx.mission, f);
+    // The fine grid finishes the job: the coarse runs stop at a looser gain.
+    let cbase = algorithm::RunOptions {
+        tolerance: base.tolerance * COARSE_TOLERANCE_FACTOR,
+        ..base.clone()
+    };
+    // The fine run starts near an optimum: its solves start tighter.
+    let fbase = algorithm::RunOptions {
+        gap_start: FINE_GAP_START,
+        ..base.clone()
+    };
+    let results: Vec<Result<Finished, PlanError>> = COARSE_MODELS
+        .par_iter()
+        .map(|&(model, sampled)| {
+            let cctx =
+                Context::new(&cs, cm.clone()).with_propulsion_samples(if sampled { f } else { 1 });
+            let cstarts = starts(&cctx, design, obs)?
+                .into_iter()
+                .map(|(name, iterate)| Start {
+                    name,
+                    iterate,
+                    step: base.step,
+                })
+                .collect();
+            let level = format!("{} s slots, {model}", cs.slot_s);
+            let best = run_starts(&cctx, cstarts, &cbase, &level, obs)?;
+            let st = Start {
+                name: format!("fine, from {}", best.name),
+                iterate: algorithm::refined(ctx, &best.run.iterate, f),
+                step: base.step,
+            };
+            let fine = run_starts(ctx, vec![st], &fbase, "", obs)?;
+            Ok(Finished {
+                slot_iterations: fine.slot_iterations + best.slot_iterations,
+                ..fine
+            })
+        })
+        .collect();
+    let mut best: Option<Finished> = None;
+    let mut errors = Vec::new();
+    let slot_iterations: f64 = results
+        .iter()
+        .filter_map(|r| r.as_ref().ok())
+        .map(|r| r.slot_iterations)
+        .fold(0.0, f64::max);
+    for r in results {
+        match r {
+            Ok(r) => {
+                if best
+                    .as_ref()
+                    .is_none_or(|b| r.run.see_bits_per_joule > b.run.see_bits_per_joule)
+                {
+                    best = Some(r);
+                }
+            }
+            Err(e) => errors.push(e.to_string()),
+        }
+    }
+    best.map(|b| Finished {
+        slot_iterations,
+        ..b
+    })
+    .ok_or_else(|| PlanError::NoValidPlan(errors.join("; ")))
+}
 
 /// As [`plan_mission_warm`], reporting progress and work to `obs`.
 ///
@@ -266,34 +364,7 @@ pub fn plan_mission_observed(
         };
         run_starts(&ctx, vec![st], &base, "", obs)?
     } else if let Some(f) = coarse {
-        let (cs, cm) = multilevel::coarsen(s, mission, f);
-        let cctx = Context::new(&cs, cm);
-        let cstarts = starts(&cctx, design, obs)?
-            .into_iter()
-            .map(|(name, iterate)| Start {
-                name,
-                iterate,
-                step: final_step,
-            })
-            .collect();
-        let level = format!("{} s slots", cs.slot_s);
-        // The fine grid finishes the job: the coarse runs stop at a looser gain.
-        let cbase = algorithm::RunOptions {
-            tolerance: base.tolerance * COARSE_TOLERANCE_FACTOR,
-            ..base.clone()
-        };
-        let best = run_starts(&cctx, cstarts, &cbase, &level, obs)?;
-        let st = Start {
-            name: best.name,
-            iterate: algorithm::refined(&ctx, &best.run.iterate, f),
-            step: final_step,
-        };
-        // It starts near an optimum: its solves start tighter.
-        let fbase = algorithm::RunOptions {
-            gap_start: FINE_GAP_START,
-            ..base.clone()
-        };
-        run_starts(&ctx, vec![st], &fbase, "fine", obs)?
+        multilevel_plan(&ctx, f, design, &base, obs)?
     } else {
         let st: Vec<Start> = starts(&ctx, design, obs)?
             .into_iter()
@@ -305,8 +376,12 @@ pub fn plan_mission_observed(
             .collect();
         run_starts(&ctx, st, &base, "", obs)?
     };
-    let Finished { name: start, run } = finished;
-    finish(s, &ctx, mission, design, start, run)
+    let Finished {
+        name: start,
+        run,
+        slot_iterations,
+    } = finished;
+    finish(s, &ctx, mission, design, start, run, slot_iterations)
 }
 
 /// The proposed design on the mission's own grid only, from the usual starts (no coarse
@@ -340,8 +415,20 @@ pub fn plan_single_grid(s: &Scenario, obs: &dyn Observer) -> Result<PlanOutcome,
             step,
         })
         .collect();
-    let Finished { name, run } = run_starts(&ctx, st, &base, "", obs)?;
-    finish(s, &ctx, &mission, Design::Proposed, name, run)
+    let Finished {
+        name,
+        run,
+        slot_iterations,
+    } = run_starts(&ctx, st, &base, "", obs)?;
+    finish(
+        s,
+        &ctx,
+        &mission,
+        Design::Proposed,
+        name,
+        run,
+        slot_iterations,
+    )
 }
 
 /// Validates and evaluates the plan of a finished run.
@@ -352,6 +439,7 @@ fn finish(
     design: Design,
     start: String,
     run: algorithm::RunResult,
+    slot_iterations: f64,
 ) -> Result<PlanOutcome, PlanError> {
     let plan = run.iterate.to_plan(ctx);
     let violations = validate_with(s, &plan, mission.final_velocity_mps);
@@ -370,6 +458,7 @@ fn finish(
         plan,
         evaluation,
         iterations: run.iterations,
+        equivalent_iterations: slot_iterations / ctx.n().max(1) as f64,
         history: run.history,
         start,
     })

@@ -126,7 +126,10 @@ pub fn step(
 }
 
 /// Adds the propulsion denominator of (P1.3.2) times `-mu` to `reward`: intervals j = 0..N-1
-/// with v[j], a[j] (eq. UAV_propulsion), with tau <= ||v|| through eq. v_lb.
+/// with v[j], a[j] (eq. UAV_propulsion), with tau <= ||v|| through eq. v_lb. On a coarse grid
+/// the power is averaged over the fine slots of each interval, at the velocities
+/// v[j] + a[j] k dt_fine the held acceleration gives them: a turn dips in speed between the
+/// coarse slot boundaries, and c2 / |v| charges for it.
 pub(super) fn add_propulsion(
     m: &mut Model,
     ctx: &Context,
@@ -138,30 +141,43 @@ pub(super) fn add_propulsion(
     let s = ctx.scenario;
     let u = ctx.units;
     let n = ctx.n();
-    let nf = n as f64;
+    let samples = ctx.propulsion_samples;
+    let weight = 1.0 / (n * samples) as f64;
     let k1 = s.c1 * u.velocity_mps.powi(3) / u.power_w;
     let k2 = s.c2 / u.velocity_mps / u.power_w;
     let k3 = s.c2 * u.accel_mps2.powi(2) / (s.gravity_mps2.powi(2) * u.velocity_mps) / u.power_w;
+    // Velocity units gained per acceleration unit over one sample.
+    let dv = s.slot_s / samples as f64 * u.accel_mps2 / u.velocity_mps;
     for jv in 0..n {
-        let vm = cur.traj.v[jv] / u.velocity_mps;
-        let (vx, vy) = (kin.vx[jv], kin.vy[jv]);
-        let (r, e, tau, yv, za) = (m.var(), m.var(), m.var(), m.var(), m.var());
-        m.soc(r, vec![vx.into(), vy.into()]);
-        m.pow_cone(e, 1.0, r, 1.0 / 3.0);
-        // tau^2 <= ||v_m||^2 + 2 v_m'(v - v_m) (eqs. tao, v_lb).
-        let phi_v = Affine::constant(-vm.norm_squared())
-            .plus(vx, 2.0 * vm.x)
-            .plus(vy, 2.0 * vm.y);
-        m.rsoc(phi_v * 0.5, 1.0, vec![tau.into()]);
-        m.rsoc(tau, Affine::term(yv, 0.5), vec![Affine::constant(1.0)]);
-        m.rsoc(
-            Affine::term(za, 0.5),
-            tau,
-            vec![kin.ax[jv].into(), kin.ay[jv].into()],
-        );
-        reward.add_term(e, -mu * k1 / nf);
-        reward.add_term(yv, -mu * k2 / nf);
-        reward.add_term(za, -mu * k3 / nf);
-        reward.add_term(tau, SLACK_PRESSURE);
+        for k in 0..samples {
+            let t = k as f64 * dv;
+            let vm = cur.traj.v[jv] / u.velocity_mps + cur.traj.a[jv] / u.accel_mps2 * t;
+            // The first sample is v[j] itself (no zero coefficients in the pattern).
+            let (vx, vy) = if k == 0 {
+                (Affine::from(kin.vx[jv]), Affine::from(kin.vy[jv]))
+            } else {
+                (
+                    Affine::from(kin.vx[jv]).plus(kin.ax[jv], t),
+                    Affine::from(kin.vy[jv]).plus(kin.ay[jv], t),
+                )
+            };
+            let (r, e, tau, yv, za) = (m.var(), m.var(), m.var(), m.var(), m.var());
+            m.soc(r, vec![vx.clone(), vy.clone()]);
+            m.pow_cone(e, 1.0, r, 1.0 / 3.0);
+            // tau^2 <= ||v_m||^2 + 2 v_m'(v - v_m) (eqs. tao, v_lb).
+            let phi_v =
+                Affine::constant(-vm.norm_squared()) + vx * (2.0 * vm.x) + vy * (2.0 * vm.y);
+            m.rsoc(phi_v * 0.5, 1.0, vec![tau.into()]);
+            m.rsoc(tau, Affine::term(yv, 0.5), vec![Affine::constant(1.0)]);
+            m.rsoc(
+                Affine::term(za, 0.5),
+                tau,
+                vec![kin.ax[jv].into(), kin.ay[jv].into()],
+            );
+            reward.add_term(e, -mu * k1 * weight);
+            reward.add_term(yv, -mu * k2 * weight);
+            reward.add_term(za, -mu * k3 * weight);
+            reward.add_term(tau, SLACK_PRESSURE);
+        }
     }
 }
