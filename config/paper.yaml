@@ -44,4 +44,4 @@
     replan_threshold_m: 10.0              # m: a ground node or eavesdropper moving farther than this triggers a replan
     min_replan_interval_s: 5.0            # s: shortest time between two replan requests
     frame_id: map                         # frame of every published position (header.frame_id)
-    replan_max_iterations: 20             # integer >= 1: outer-iteration cap of a (warm-started) replan
+    replan_max_iterations: 5              # integer >= 1: outer-iteration cap of a (warm-started) replan

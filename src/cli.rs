@@ -222,6 +222,9 @@ struct BenchArgs {
     /// Skip the warm-replan figures (T = 300 s, eavesdropper moved 100 m).
     #[arg(long)]
     no_replan: bool,
+    /// Outer-iteration cap of the warm replans (default: replan_max_iterations).
+    #[arg(long, value_name = "N")]
+    replan_iterations: Option<u32>,
     /// Instead of the figures above: compare the default design with plain Algorithm 1
     /// and DCF/wo on every scenario file (*.yaml) of DIR, e.g. bench/scenarios.
     #[arg(long, value_name = "DIR")]
@@ -644,7 +647,7 @@ fn cmd_bench(a: BenchArgs) -> Result<(), CliError> {
         bench_scaling(&a.scaling)?;
     }
     if !a.no_replan {
-        bench_replan()?;
+        bench_replan(a.replan_iterations)?;
     }
     Ok(())
 }
@@ -694,13 +697,13 @@ fn bench_scaling(horizons: &[f64]) -> Result<(), CliError> {
 
 /// A warm replan at T = 300 s after the eavesdropper moves 100 m, against a cold plan of
 /// the same remaining mission.
-fn bench_replan() -> Result<(), CliError> {
+fn bench_replan(iterations: Option<u32>) -> Result<(), CliError> {
     let s = Scenario::paper();
+    let cap = iterations.unwrap_or(s.replan_max_iterations).max(1);
     outln!(
-        "\nwarm replans (T = {} s, eavesdropper moved 100 m, warm start capped at \
-         replan_max_iterations = {}):",
-        s.horizon_s,
-        s.replan_max_iterations
+        "\nwarm replans (T = {} s, eavesdropper moved 100 m, warm start capped at {cap} \
+         outer iterations):",
+        s.horizon_s
     );
     outln!(
         "{:>8} {:>10} {:>12} {:>8} {:>12} {:>12} {:>12} {:>8}",
@@ -714,7 +717,7 @@ fn bench_replan() -> Result<(), CliError> {
         "ratio"
     );
     for at in [10, 100] {
-        let r = crate::bench::warm_replan(&s, at, 100.0, s.replan_max_iterations)
+        let r = crate::bench::warm_replan(&s, at, 100.0, cap)
             .map_err(|e| CliError::Other(e.to_string()))?;
         outln!(
             "{:>8} {:>10} {:>12.3} {:>8} {:>12.3} {:>12.3} {:>12.3} {:>8.4}",

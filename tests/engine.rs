@@ -275,14 +275,15 @@ fn slow_solves_start_replans_further_ahead() {
     };
     let result = relay_planner::engine::solve(&req);
     // A 3 s start-up solve of `iters` outer iterations on the mission's grid (the coarse
-    // grid's counted by their share of slots): a replan (capped at replan_max_iterations =
-    // 20) is expected to take 3 / iters * 20 s; it leads by 1.5 times that, in slots.
+    // grid's counted by their share of slots): a replan (capped at replan_max_iterations)
+    // is expected to take 3 / iters * cap s; it leads by 1.5 times that, in slots.
+    let cap = short().replan_max_iterations;
     let iters = result
         .as_ref()
         .map(|o| o.equivalent_iterations)
         .expect("plans");
     assert!(iters > 1.0);
-    let lead = (1.5 * 3.0 / iters * 20.0).ceil() as u32;
+    let lead = (1.5 * 3.0 / iters * f64::from(cap)).ceil() as u32;
     assert!(lead > 1);
     e.handle(
         0.0,
@@ -305,7 +306,7 @@ fn slow_solves_start_replans_further_ahead() {
         .expect("a replan request");
     assert_eq!(req.first_slot, 3 + lead);
     assert_eq!(req.mission.slots as u32, 40 - (3 + lead - 1));
-    assert_eq!(req.scenario.max_iterations, 20);
+    assert_eq!(req.scenario.max_iterations, cap);
 }
 
 #[test]

@@ -147,14 +147,22 @@ fn the_multilevel_plan_is_deterministic_and_reports_every_run() {
         runs.iter().any(|r| r.contains("3 s slots")),
         "a coarse run: {runs:?}"
     );
-    let fine: Vec<_> = history.iter().filter(|p| p.slots == s.slots()).collect();
-    assert!(!fine.is_empty(), "a fine run: {runs:?}");
-    for w in fine.windows(2) {
-        assert!(w[1].see_bits_per_joule >= w[0].see_bits_per_joule);
-        assert!(w[1].elapsed_s >= w[0].elapsed_s);
+    // Each run's SEE is monotone; the plan is the best final point of the fine runs.
+    let mut best_fine = f64::NEG_INFINITY;
+    let distinct: std::collections::BTreeSet<&str> = runs.iter().copied().collect();
+    for run in &distinct {
+        let points: Vec<_> = history.iter().filter(|p| p.run == **run).collect();
+        for w in points.windows(2) {
+            assert!(w[1].see_bits_per_joule >= w[0].see_bits_per_joule, "{run}");
+            assert!(w[1].elapsed_s >= w[0].elapsed_s);
+            assert_eq!(w[1].iteration, w[0].iteration + 1);
+        }
+        let last = points.last().unwrap();
+        if last.slots == s.slots() {
+            best_fine = best_fine.max(last.see_bits_per_joule);
+        }
     }
-    let last = fine.last().unwrap();
-    assert_eq!(last.see_bits_per_joule, a.evaluation.see_bits_per_joule);
+    assert_eq!(best_fine, a.evaluation.see_bits_per_joule);
     let totals = p1.totals();
     let names: Vec<String> = totals
         .iter()

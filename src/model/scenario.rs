@@ -124,7 +124,7 @@ impl Scenario {
             replan_threshold_m: 10.0,
             min_replan_interval_s: 5.0,
             frame_id: "map".to_string(),
-            replan_max_iterations: 20,
+            replan_max_iterations: 5,
         }
     }
 
