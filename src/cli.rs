@@ -609,7 +609,7 @@ fn cmd_bench(a: BenchArgs) -> Result<(), CliError> {
         "N",
         "time (s)",
         "iters",
-        "s/iteration",
+        "s/iter (all)",
         "SEE kbit/J"
     );
     let mut profiles = Vec::new();
@@ -636,7 +636,10 @@ fn cmd_bench(a: BenchArgs) -> Result<(), CliError> {
         );
         profiles.push((t, profile));
     }
-    outln!("(iters: outer iterations of every run, coarse grid and fine grid)");
+    outln!(
+        "(iters: outer iterations of every run, coarse and fine, some in parallel; \
+         s/iter (all): time over them)"
+    );
     for (t, profile) in &profiles {
         outln!("\nwhere the time went, T = {t} s (last repeat, summed over threads):");
         for line in time_breakdown(profile) {

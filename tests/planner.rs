@@ -180,3 +180,17 @@ fn the_multilevel_plan_is_deterministic_and_reports_every_run() {
         assert!(t.count > 0 && t.ipm_iterations > 0 && t.solve_s <= t.wall_s);
     }
 }
+
+#[test]
+fn one_thread_gives_the_same_plan_as_the_default_pool() {
+    let s = short();
+    let pooled = plan(&s, Design::Proposed).expect("plans");
+    let single = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .expect("a pool")
+        .install(|| plan(&s, Design::Proposed))
+        .expect("plans");
+    assert_eq!(pooled.plan, single.plan);
+    assert_eq!(pooled.evaluation, single.evaluation);
+}

@@ -159,7 +159,12 @@ pub fn score(ctx: &Context, it: &Iterate) -> Option<f64> {
         return None;
     }
     let see = if ctx.propulsion_samples > 1 {
-        evaluate(ctx.scenario, &plan).secrecy_bits / sampled_energy_j(ctx, it)
+        // A stall between the coarse boundaries (infinite power) is no valid plan.
+        let energy = sampled_energy_j(ctx, it);
+        if !(energy.is_finite() && energy > 0.0) {
+            return None;
+        }
+        evaluate(ctx.scenario, &plan).secrecy_bits / energy
     } else {
         evaluate(ctx.scenario, &plan).see_bits_per_joule
     };
@@ -446,6 +451,9 @@ pub fn run(
         history.push(see);
         report(iterations, see);
         let gain = (see - before) / before.abs().max(1e-300);
+        // The parameter's rule: an outer iteration gaining less than `tolerance`, whatever its
+        // steps were (a skipped LP, a rejected extrapolation). Confirming such a stall with a
+        // full iteration was measured: about twice the time for at most 0.2 % more SEE.
         if before.is_finite() && gain < opts.tolerance {
             // Coarse-to-fine: a stalled step may only be an inexact solve; converge only at
             // the tightest solver accuracy.

@@ -364,17 +364,26 @@ pub fn plan_mission_observed(
         };
         run_starts(&ctx, vec![st], &base, "", obs)?
     } else if let Some(f) = coarse {
-        multilevel_plan(&ctx, f, design, &base, obs)?
+        // A mission too tight for controls held over coarse slots (or a failed coarse
+        // chain) falls back to the mission's own grid.
+        match multilevel_plan(&ctx, f, design, &base, obs) {
+            Ok(done) => done,
+            Err(_) => run_starts(
+                &ctx,
+                single_grid_starts(&ctx, design, final_step, obs)?,
+                &base,
+                "",
+                obs,
+            )?,
+        }
     } else {
-        let st: Vec<Start> = starts(&ctx, design, obs)?
-            .into_iter()
-            .map(|(name, iterate)| Start {
-                name,
-                iterate,
-                step: final_step,
-            })
-            .collect();
-        run_starts(&ctx, st, &base, "", obs)?
+        run_starts(
+            &ctx,
+            single_grid_starts(&ctx, design, final_step, obs)?,
+            &base,
+            "",
+            obs,
+        )?
     };
     let Finished {
         name: start,
@@ -382,6 +391,23 @@ pub fn plan_mission_observed(
         slot_iterations,
     } = finished;
     finish(s, &ctx, mission, design, start, run, slot_iterations)
+}
+
+/// The usual starts on the mission's own grid, each with `step`.
+fn single_grid_starts(
+    ctx: &Context,
+    design: Design,
+    step: Step5,
+    obs: &dyn Observer,
+) -> Result<Vec<Start>, PlanError> {
+    Ok(starts(ctx, design, obs)?
+        .into_iter()
+        .map(|(name, iterate)| Start {
+            name,
+            iterate,
+            step,
+        })
+        .collect())
 }
 
 /// The proposed design on the mission's own grid only, from the usual starts (no coarse

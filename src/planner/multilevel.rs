@@ -24,7 +24,7 @@ const MAX_COARSE_SLOT_S: f64 = 5.0;
 /// [`MIN_COARSE_SLOTS`] slots of at most [`MAX_COARSE_SLOT_S`] divides the mission.
 pub fn factor(s: &Scenario, mission: &Mission) -> Option<usize> {
     let n = mission.slots;
-    let max_f = (MAX_COARSE_SLOT_S / s.slot_s + 1e-9).floor() as usize;
+    let max_f = ((MAX_COARSE_SLOT_S / s.slot_s + 1e-9).floor() as usize).min(n / MIN_COARSE_SLOTS);
     (2..=max_f)
         .rev()
         .find(|&f| n % f == 0 && n / f >= MIN_COARSE_SLOTS)
