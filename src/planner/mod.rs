@@ -229,8 +229,13 @@ const FINE_GAP_START: f64 = 1e-6;
 
 /// The coarse models a multilevel plan explores, each on its own thread: propulsion at each
 /// coarse slot's first velocity (it misjudges the speed dips of turns, yet often finds the
-/// better basin), and propulsion summed over the fine slots (exact energy, lossless transfer).
-const COARSE_MODELS: [(&str, bool); 2] = [("coarse energy", false), ("fine energy", true)];
+/// better basin), propulsion summed over the fine slots (exact energy, lossless transfer),
+/// and, with `multi_start`, the first with the paper's trajectory step on the coarse grid.
+const COARSE_MODELS: [(&str, bool, Step5); 3] = [
+    ("coarse energy", false, Step5::Joint),
+    ("fine energy", true, Step5::Joint),
+    ("coarse energy, paper step", false, Step5::Paper),
+];
 
 /// The multilevel start (module `multilevel`): for each coarse model, every start runs on the
 /// grid with `f` fine slots per slot, the best is carried to the mission's grid and finished
@@ -254,9 +259,12 @@ fn multilevel_plan(
         gap_start: FINE_GAP_START,
         ..base.clone()
     };
-    let results: Vec<Result<Finished, PlanError>> = COARSE_MODELS
+    // The paper-step chain finds other basins but is slow (T = 300 s: 17 s instead of 4 s in
+    // all): only with `multi_start`, the option that trades time for quality.
+    let n_models = if ctx.scenario.multi_start { 3 } else { 2 };
+    let results: Vec<Result<Finished, PlanError>> = COARSE_MODELS[..n_models]
         .par_iter()
-        .map(|&(model, sampled)| {
+        .map(|&(model, sampled, cstep)| {
             let cctx =
                 Context::new(&cs, cm.clone()).with_propulsion_samples(if sampled { f } else { 1 });
             let cstarts = starts(&cctx, design, obs)?
@@ -264,7 +272,7 @@ fn multilevel_plan(
                 .map(|(name, iterate)| Start {
                     name,
                     iterate,
-                    step: base.step,
+                    step: cstep,
                 })
                 .collect();
             let level = format!("{} s slots, {model}", cs.slot_s);
