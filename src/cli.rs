@@ -165,10 +165,11 @@ struct PlanArgs {
     /// Design: proposed (Algorithm 1), dcf (double circle fixed), sf (straight flight).
     #[arg(long, default_value = "proposed")]
     design: Design,
-    /// Also write plan.json, plan.csv, trajectory.svg and causality.svg into DIR.
+    /// Also write plan.json, plan.csv, trajectory.svg, causality.svg and convergence.svg into DIR.
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
-    /// Print one JSON object on stdout instead of the summary.
+    /// Print one JSON object on stdout instead of the summary (with the convergence
+    /// history: every outer iteration of every run, its SEE and elapsed time).
     #[arg(long)]
     json: bool,
 }
