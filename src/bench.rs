@@ -7,7 +7,6 @@ use std::time::Instant;
 
 use nalgebra::Vector2;
 use rayon::prelude::*;
-use serde::Serialize;
 use thiserror::Error;
 
 use crate::model::Scenario;
@@ -40,7 +39,7 @@ pub enum BenchError {
 }
 
 /// One scenario of the comparison.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone)]
 pub struct ScenarioRow {
     pub name: String,
     pub horizon_s: f64,
@@ -137,7 +136,7 @@ pub fn compare_scenarios(
 
 /// A warm replan after the (first) eavesdropper moves `move_m` metres (along +x), from the
 /// state at slot `at_slot` of a cold plan, against a cold plan of the same remaining mission.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone)]
 pub struct ReplanRow {
     pub horizon_s: f64,
     pub at_slot: usize,

@@ -7,13 +7,11 @@ use std::sync::Mutex;
 use std::thread::{self, ThreadId};
 use std::time::Instant;
 
-use serde::Serialize;
-
 use crate::output::ConvergencePoint;
-use crate::planner::observe::{Observer, Progress, SolveStats, Subproblem, Work};
+use crate::planner::observe::{Observer, Progress, SolveStats, Work};
 
 /// Totals for one kind of work.
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct WorkTotals {
     /// How many times it ran.
     pub count: u64,
@@ -120,12 +118,3 @@ pub fn work_name(w: Work) -> String {
         Work::Evaluation => "repair, validate, evaluate".to_string(),
     }
 }
-
-/// The subproblems, in report order.
-pub const SUBPROBLEMS: [Subproblem; 5] = [
-    Subproblem::Initial,
-    Subproblem::Schedule,
-    Subproblem::Power,
-    Subproblem::Trajectory,
-    Subproblem::Joint,
-];

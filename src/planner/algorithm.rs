@@ -98,10 +98,6 @@ fn conic_settings(gap: f64) -> SolverSettings {
 }
 
 impl Solvers {
-    pub fn new() -> Self {
-        Self::with_gap(GAP_TOL_START)
-    }
-
     /// Solvers whose conic subproblems start at gap tolerance `gap`.
     pub fn with_gap(gap: f64) -> Self {
         Solvers {
@@ -121,12 +117,6 @@ impl Solvers {
         for s in [&mut self.power, &mut self.trajectory, &mut self.joint] {
             s.set_settings(conic_settings(gap));
         }
-    }
-}
-
-impl Default for Solvers {
-    fn default() -> Self {
-        Self::new()
     }
 }
 
@@ -160,7 +150,7 @@ pub fn score(ctx: &Context, it: &Iterate) -> Option<f64> {
     }
     let see = if ctx.propulsion_samples > 1 {
         // A stall between the coarse boundaries (infinite power) is no valid plan.
-        let energy = sampled_energy_j(ctx, it);
+        let energy = super::multilevel::held_energy_j(ctx, it);
         if !(energy.is_finite() && energy > 0.0) {
             return None;
         }
@@ -169,29 +159,6 @@ pub fn score(ctx: &Context, it: &Iterate) -> Option<f64> {
         evaluate(ctx.scenario, &plan).see_bits_per_joule
     };
     see.is_finite().then_some(see)
-}
-
-/// Propulsion energy of a coarse trajectory flown with its accelerations held, summed over
-/// the `propulsion_samples` fine slots of each coarse slot, J: exactly the energy of the plan
-/// it becomes on the fine grid (`multilevel::refine`).
-fn sampled_energy_j(ctx: &Context, it: &Iterate) -> f64 {
-    let f = ctx.propulsion_samples;
-    let dt = ctx.scenario.slot_s / f as f64;
-    let mut e = 0.0;
-    for (v, a) in it.traj.v.iter().zip(&it.traj.a) {
-        for k in 0..f {
-            let vk = v + a * (k as f64 * dt);
-            e += crate::model::energy::propulsion_power_w(ctx.scenario, &vk, a) * dt;
-        }
-    }
-    e
-}
-
-/// A coarse iterate carried to the fine grid `fine` and repaired there.
-pub fn refined(fine: &Context, coarse: &Iterate, factor: usize) -> Iterate {
-    let mut it = super::multilevel::refine(fine, coarse, factor);
-    repair(fine, &mut it);
-    it
 }
 
 /// Relay (and source) powers offered to the scheduling LP: a slot whose link is idle is

@@ -12,7 +12,6 @@
 //! levels) may proceed on several threads; the result never depends on their order.
 
 mod algorithm;
-pub mod bench;
 mod causality;
 mod context;
 mod initial;
@@ -117,16 +116,6 @@ pub struct PlanOutcome {
     pub start: String,
 }
 
-impl Step5 {
-    /// Name used in reports.
-    pub fn name(self) -> &'static str {
-        match self {
-            Step5::Paper => "paper step",
-            Step5::Joint => "joint step",
-        }
-    }
-}
-
 /// Plans the scenario's own mission (P1).
 pub fn plan(s: &Scenario, design: Design) -> Result<PlanOutcome, PlanError> {
     plan_mission(s, &Mission::from_scenario(s), design)
@@ -194,32 +183,56 @@ fn run_starts(
             (name, r)
         })
         .collect();
-    let mut best: Option<Finished> = None;
-    let mut errors = Vec::new();
-    let slot_iterations: f64 = results
+    let n = ctx.n() as f64;
+    best_of(
+        results
+            .into_iter()
+            .map(|(name, r)| {
+                let r = r.and_then(|run| {
+                    if run.see_bits_per_joule.is_finite() {
+                        Ok(Finished {
+                            name: name.clone(),
+                            slot_iterations: f64::from(run.iterations) * n,
+                            run,
+                        })
+                    } else {
+                        Err(PlanError::NoValidPlan("no valid iterate".into()))
+                    }
+                });
+                (name, r)
+            })
+            .collect(),
+    )
+}
+
+/// The best of finished runs that went in parallel: highest SEE, ties to the earlier one, so
+/// the choice never depends on which thread finished first. Its work is the longest chain's.
+fn best_of(results: Vec<(String, Result<Finished, PlanError>)>) -> Result<Finished, PlanError> {
+    let slot_iterations = results
         .iter()
         .filter_map(|(_, r)| r.as_ref().ok())
-        .map(|r| f64::from(r.iterations) * ctx.n() as f64)
+        .map(|r| r.slot_iterations)
         .fold(0.0, f64::max);
+    let mut best: Option<Finished> = None;
+    let mut errors = Vec::new();
     for (name, r) in results {
         match r {
-            Ok(r) if r.see_bits_per_joule.is_finite() => {
+            Ok(r) => {
                 if best
                     .as_ref()
-                    .is_none_or(|b| r.see_bits_per_joule > b.run.see_bits_per_joule)
+                    .is_none_or(|b| r.run.see_bits_per_joule > b.run.see_bits_per_joule)
                 {
-                    best = Some(Finished {
-                        name,
-                        run: r,
-                        slot_iterations,
-                    });
+                    best = Some(r);
                 }
             }
-            Ok(_) => errors.push(format!("{name}: no valid iterate")),
             Err(e) => errors.push(format!("{name}: {e}")),
         }
     }
-    best.ok_or_else(|| PlanError::NoValidPlan(errors.join("; ")))
+    best.map(|b| Finished {
+        slot_iterations,
+        ..b
+    })
+    .ok_or_else(|| PlanError::NoValidPlan(errors.join("; ")))
 }
 
 /// Coarse runs stop when an outer iteration gains less than this times `tolerance`.
@@ -262,58 +275,54 @@ fn multilevel_plan(
     // The paper-step chain finds other basins but is slow (T = 300 s: 17 s instead of 4 s in
     // all): only with `multi_start`, the option that trades time for quality.
     let n_models = if ctx.scenario.multi_start { 3 } else { 2 };
-    let results: Vec<Result<Finished, PlanError>> = COARSE_MODELS[..n_models]
+    let coarse = Coarse {
+        scenario: &cs,
+        mission: &cm,
+        factor: f,
+        design,
+        options: &cbase,
+    };
+    let results: Vec<(String, Result<Finished, PlanError>)> = COARSE_MODELS[..n_models]
         .par_iter()
-        .map(|&(model, sampled, cstep)| {
-            let cctx =
-                Context::new(&cs, cm.clone()).with_propulsion_samples(if sampled { f } else { 1 });
-            let cstarts = starts(&cctx, design, obs)?
-                .into_iter()
-                .map(|(name, iterate)| Start {
-                    name,
-                    iterate,
-                    step: cstep,
-                })
-                .collect();
-            let level = format!("{} s slots, {model}", cs.slot_s);
-            let best = run_starts(&cctx, cstarts, &cbase, &level, obs)?;
-            let st = Start {
-                name: format!("fine, from {}", best.name),
-                iterate: algorithm::refined(ctx, &best.run.iterate, f),
-                step: base.step,
-            };
-            let fine = run_starts(ctx, vec![st], &fbase, "", obs)?;
-            Ok(Finished {
-                slot_iterations: fine.slot_iterations + best.slot_iterations,
-                ..fine
-            })
-        })
+        .map(|&model| (model.0.to_string(), chain(ctx, &coarse, model, &fbase, obs)))
         .collect();
-    let mut best: Option<Finished> = None;
-    let mut errors = Vec::new();
-    let slot_iterations: f64 = results
-        .iter()
-        .filter_map(|r| r.as_ref().ok())
-        .map(|r| r.slot_iterations)
-        .fold(0.0, f64::max);
-    for r in results {
-        match r {
-            Ok(r) => {
-                if best
-                    .as_ref()
-                    .is_none_or(|b| r.run.see_bits_per_joule > b.run.see_bits_per_joule)
-                {
-                    best = Some(r);
-                }
-            }
-            Err(e) => errors.push(e.to_string()),
-        }
-    }
-    best.map(|b| Finished {
-        slot_iterations,
-        ..b
+    best_of(results)
+}
+
+/// The coarse grid of a multilevel plan and how its runs go.
+struct Coarse<'a> {
+    scenario: &'a Scenario,
+    mission: &'a Mission,
+    factor: usize,
+    design: Design,
+    options: &'a algorithm::RunOptions,
+}
+
+/// One chain of a multilevel plan: every start on the coarse grid with `model`, the best
+/// carried to the mission's grid (`ctx`) and finished there with `fine`.
+fn chain(
+    ctx: &Context,
+    coarse: &Coarse,
+    (model, sampled, step): (&str, bool, Step5),
+    fine: &algorithm::RunOptions,
+    obs: &dyn Observer,
+) -> Result<Finished, PlanError> {
+    let f = coarse.factor;
+    let cctx = Context::new(coarse.scenario, coarse.mission.clone())
+        .with_propulsion_samples(if sampled { f } else { 1 });
+    let starts = starts_with_step(&cctx, coarse.design, step, obs)?;
+    let level = format!("{} s slots, {model}", coarse.scenario.slot_s);
+    let best = run_starts(&cctx, starts, coarse.options, &level, obs)?;
+    let st = Start {
+        name: format!("fine, from {}", best.name),
+        iterate: multilevel::transfer(ctx, &best.run.iterate, f),
+        step: fine.step,
+    };
+    let done = run_starts(ctx, vec![st], fine, "", obs)?;
+    Ok(Finished {
+        slot_iterations: done.slot_iterations + best.slot_iterations,
+        ..done
     })
-    .ok_or_else(|| PlanError::NoValidPlan(errors.join("; ")))
 }
 
 /// As [`plan_mission_warm`], reporting progress and work to `obs`.
@@ -335,31 +344,8 @@ pub fn plan_mission_observed(
             && p.slots() == mission.slots
             && validate_with(s, p, mission.final_velocity_mps).is_empty()
     });
-    let blocks = match design {
-        Design::Proposed => Blocks {
-            schedule: true,
-            power: true,
-            trajectory: true,
-        },
-        Design::Dcf | Design::Sf => Blocks {
-            schedule: true,
-            power: true,
-            trajectory: false,
-        },
-    };
-    let final_step = if s.joint_step {
-        Step5::Joint
-    } else {
-        Step5::Paper
-    };
-    let base = algorithm::RunOptions {
-        blocks,
-        step: final_step,
-        max_iterations: s.max_iterations,
-        tolerance: s.tolerance,
-        gap_start: algorithm::GAP_TOL_START,
-        name: String::new(),
-    };
+    let base = run_options(s, design);
+    let final_step = base.step;
     // Plain Algorithm 1 (`joint_step: false`) stays the paper's: one grid, one step.
     let coarse = (design == Design::Proposed && s.joint_step && warm_start.is_none())
         .then(|| multilevel::factor(s, mission))
@@ -378,7 +364,7 @@ pub fn plan_mission_observed(
             Ok(done) => done,
             Err(_) => run_starts(
                 &ctx,
-                single_grid_starts(&ctx, design, final_step, obs)?,
+                starts_with_step(&ctx, design, final_step, obs)?,
                 &base,
                 "",
                 obs,
@@ -387,7 +373,7 @@ pub fn plan_mission_observed(
     } else {
         run_starts(
             &ctx,
-            single_grid_starts(&ctx, design, final_step, obs)?,
+            starts_with_step(&ctx, design, final_step, obs)?,
             &base,
             "",
             obs,
@@ -401,8 +387,8 @@ pub fn plan_mission_observed(
     finish(s, &ctx, mission, design, start, run, slot_iterations)
 }
 
-/// The usual starts on the mission's own grid, each with `step`.
-fn single_grid_starts(
+/// The usual starts on `ctx`'s grid, each with `step`.
+fn starts_with_step(
     ctx: &Context,
     design: Design,
     step: Step5,
@@ -423,37 +409,16 @@ fn single_grid_starts(
 pub fn plan_single_grid(s: &Scenario, obs: &dyn Observer) -> Result<PlanOutcome, PlanError> {
     let mission = Mission::from_scenario(s);
     let ctx = Context::new(s, mission.clone());
-    let step = if s.joint_step {
-        Step5::Joint
-    } else {
-        Step5::Paper
-    };
-    let base = algorithm::RunOptions {
-        blocks: Blocks {
-            schedule: true,
-            power: true,
-            trajectory: true,
-        },
-        step,
-        max_iterations: s.max_iterations,
-        tolerance: s.tolerance,
-        gap_start: algorithm::GAP_TOL_START,
-        name: String::new(),
-    };
-    let st = starts(&ctx, Design::Proposed, obs)?
+    let base = run_options(s, Design::Proposed);
+    let first = starts_with_step(&ctx, Design::Proposed, base.step, obs)?
         .into_iter()
         .take(1)
-        .map(|(name, iterate)| Start {
-            name,
-            iterate,
-            step,
-        })
         .collect();
     let Finished {
         name,
         run,
         slot_iterations,
-    } = run_starts(&ctx, st, &base, "", obs)?;
+    } = run_starts(&ctx, first, &base, "", obs)?;
     finish(
         s,
         &ctx,
@@ -463,6 +428,28 @@ pub fn plan_single_grid(s: &Scenario, obs: &dyn Observer) -> Result<PlanOutcome,
         run,
         slot_iterations,
     )
+}
+
+/// How a run of `design` proceeds on the mission's grid: the blocks it optimises, the step
+/// the scenario asks for (`joint_step`), its tolerance and cap.
+fn run_options(s: &Scenario, design: Design) -> algorithm::RunOptions {
+    let trajectory = design == Design::Proposed;
+    algorithm::RunOptions {
+        blocks: Blocks {
+            schedule: true,
+            power: true,
+            trajectory,
+        },
+        step: if s.joint_step {
+            Step5::Joint
+        } else {
+            Step5::Paper
+        },
+        max_iterations: s.max_iterations,
+        tolerance: s.tolerance,
+        gap_start: algorithm::GAP_TOL_START,
+        name: String::new(),
+    }
 }
 
 /// Validates and evaluates the plan of a finished run.

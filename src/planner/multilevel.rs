@@ -13,7 +13,8 @@ use nalgebra::Vector2;
 
 use super::context::{Context, Iterate, Trajectory};
 use super::mission::Mission;
-use crate::model::Scenario;
+use super::repair::repair;
+use crate::model::{energy::propulsion_power_w, Scenario};
 
 /// Fewest slots a coarse grid may have: below this the double circle does not fit.
 const MIN_COARSE_SLOTS: usize = 20;
@@ -25,9 +26,7 @@ const MAX_COARSE_SLOT_S: f64 = 5.0;
 pub fn factor(s: &Scenario, mission: &Mission) -> Option<usize> {
     let n = mission.slots;
     let max_f = ((MAX_COARSE_SLOT_S / s.slot_s + 1e-9).floor() as usize).min(n / MIN_COARSE_SLOTS);
-    (2..=max_f)
-        .rev()
-        .find(|&f| n % f == 0 && n / f >= MIN_COARSE_SLOTS)
+    (2..=max_f).rev().find(|&f| n % f == 0)
 }
 
 /// The scenario and mission on the grid with slots `f` times longer.
@@ -43,14 +42,13 @@ pub fn coarsen(s: &Scenario, mission: &Mission, f: usize) -> (Scenario, Mission)
 
 /// The coarse iterate carried to the fine grid of `fine` (acceleration, powers and receive
 /// fractions held per coarse slot; positions and velocities integrated with the fine slot).
-pub fn refine(fine: &Context, coarse: &Iterate, f: usize) -> Iterate {
+fn refine(fine: &Context, coarse: &Iterate, f: usize) -> Iterate {
     let dt = fine.scenario.slot_s;
     let n = fine.n();
     let mut q = Vec::with_capacity(n + 1);
     let mut v = Vec::with_capacity(n + 1);
     let mut a = Vec::with_capacity(n);
-    let nc = coarse.lambda.len();
-    let hold = |x: &[f64]| -> Vec<f64> { (0..n).map(|i| x[(i / f).min(nc - 1)]).collect() };
+    let hold = |x: &[f64]| -> Vec<f64> { (0..n).map(|i| x[i / f]).collect() };
     for c in 0..coarse.traj.a.len() {
         // Start each coarse slot from its own boundary state, so rounding never accumulates.
         let (mut qi, mut vi) = (coarse.traj.q[c], coarse.traj.v[c]);
@@ -72,6 +70,29 @@ pub fn refine(fine: &Context, coarse: &Iterate, f: usize) -> Iterate {
         pr_w: hold(&coarse.pr_w),
         lambda: hold(&coarse.lambda),
     }
+}
+
+/// [`refine`], then repaired on the fine grid: the start of the fine run.
+pub fn transfer(fine: &Context, coarse: &Iterate, f: usize) -> Iterate {
+    let mut it = refine(fine, coarse, f);
+    repair(fine, &mut it);
+    it
+}
+
+/// Propulsion energy of a coarse trajectory flown with its accelerations held, summed over
+/// the `propulsion_samples` fine slots of each coarse slot, J: exactly the energy of the plan
+/// [`refine`] makes of it.
+pub fn held_energy_j(ctx: &Context, it: &Iterate) -> f64 {
+    let f = ctx.propulsion_samples;
+    let dt = ctx.scenario.slot_s / f as f64;
+    let mut e = 0.0;
+    for (v, a) in it.traj.v.iter().zip(&it.traj.a) {
+        for k in 0..f {
+            let vk = v + a * (k as f64 * dt);
+            e += propulsion_power_w(ctx.scenario, &vk, a) * dt;
+        }
+    }
+    e
 }
 
 #[cfg(test)]
