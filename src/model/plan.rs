@@ -29,6 +29,22 @@ pub struct Plan {
 }
 
 impl Plan {
+    /// The plan with `-0.0` written as `0.0` in its powers and receive fractions (the
+    /// solver can return either zero): a reader printing `-0.0` sees a negative value.
+    pub fn without_negative_zeros(mut self) -> Self {
+        for x in self
+            .source_power_w
+            .iter_mut()
+            .chain(&mut self.relay_power_w)
+            .chain(&mut self.receive_fraction)
+        {
+            if *x == 0.0 {
+                *x = 0.0;
+            }
+        }
+        self
+    }
+
     /// Number of slots N.
     pub fn slots(&self) -> usize {
         self.receive_fraction.len()
@@ -45,6 +61,28 @@ impl Plan {
             relay_power_w: self.relay_power_w[i..].to_vec(),
             receive_fraction: self.receive_fraction[i..].to_vec(),
             initial_buffer_bits,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn negative_zeros_become_zeros() {
+        let plan = Plan {
+            position_m: vec![Vector2::zeros(); 2],
+            velocity_mps: vec![Vector2::zeros(); 2],
+            acceleration_mps2: vec![Vector2::zeros()],
+            source_power_w: vec![-0.0],
+            relay_power_w: vec![-0.0],
+            receive_fraction: vec![-0.0],
+            initial_buffer_bits: 0.0,
+        }
+        .without_negative_zeros();
+        for x in [plan.source_power_w[0], plan.relay_power_w[0], plan.receive_fraction[0]] {
+            assert!(x.is_sign_positive(), "{x}");
         }
     }
 }

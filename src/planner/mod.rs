@@ -462,7 +462,7 @@ fn finish(
     run: algorithm::RunResult,
     slot_iterations: f64,
 ) -> Result<PlanOutcome, PlanError> {
-    let plan = run.iterate.to_plan(ctx);
+    let plan = run.iterate.to_plan(ctx).without_negative_zeros();
     let violations = validate_with(s, &plan, mission.final_velocity_mps);
     if !violations.is_empty() {
         return Err(PlanError::NoValidPlan(
