@@ -660,6 +660,51 @@ fn at_least_one(name: &str, n: u32) -> Result<(), ParamsError> {
     }
 }
 
+/// The per-parameter rule of [`validate_scenario`] for a value on its own, as a parameter
+/// descriptor states it (the rules that tie parameters together are checked on every set).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Bounds {
+    /// Any finite value (dB and dBm values, coordinates) or any value of its type.
+    Finite,
+    /// Finite and strictly positive.
+    Positive,
+    /// Finite and at least this.
+    AtLeast(f64),
+    /// An integer from `min` to `max`.
+    Integer { min: i64, max: i64 },
+    /// A finite value, or `+inf` for "no cap".
+    FiniteOrInfinity,
+    /// A non-empty string.
+    NonEmpty,
+}
+
+/// The [`Bounds`] of parameter `name`.
+pub fn bounds(name: &str) -> Bounds {
+    match name {
+        "horizon_s"
+        | "slot_s"
+        | "altitude_m"
+        | "bandwidth_hz"
+        | "ground_path_loss_exponent"
+        | "v_max_mps"
+        | "a_max_mps2"
+        | "c1"
+        | "c2"
+        | "gravity_mps2"
+        | "tolerance" => Bounds::Positive,
+        "ground_path_loss_constant" | "replan_threshold_m" | "min_replan_interval_s" => {
+            Bounds::AtLeast(0.0)
+        }
+        "max_iterations" | "subslots" | "replan_max_iterations" => Bounds::Integer {
+            min: 1,
+            max: i64::from(u32::MAX),
+        },
+        "source_power_peak_dbm" | "relay_power_peak_dbm" => Bounds::FiniteOrInfinity,
+        "frame_id" => Bounds::NonEmpty,
+        _ => Bounds::Finite,
+    }
+}
+
 /// Check a scenario against the rules of the parameter table and return the first
 /// violation: first each parameter on its own in table order, then the rules that tie
 /// parameters together (whole number of slots, reachable final point), so that a bad
@@ -1094,6 +1139,39 @@ pub fn to_yaml(s: &Scenario, node_name: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Each declared bound is the validator's: its edge is refused, just inside is taken.
+    #[test]
+    fn declared_bounds_are_the_validators() {
+        for info in PARAMETERS {
+            let base = Scenario::paper();
+            let set = |v: ParamValue| set_parameter(&mut base.clone(), info.name, &v);
+            match bounds(info.name) {
+                Bounds::Positive => {
+                    assert!(set(ParamValue::Double(0.0)).is_err(), "{}", info.name);
+                    assert!(set(ParamValue::Double(-1.0)).is_err(), "{}", info.name);
+                }
+                Bounds::AtLeast(min) => {
+                    assert!(
+                        set(ParamValue::Double(min - 1e-9)).is_err(),
+                        "{}",
+                        info.name
+                    );
+                    assert!(set(ParamValue::Double(min)).is_ok(), "{}", info.name);
+                }
+                Bounds::Integer { min, .. } => {
+                    assert!(set(ParamValue::Integer(min - 1)).is_err(), "{}", info.name);
+                    assert!(set(ParamValue::Integer(min)).is_ok(), "{}", info.name);
+                }
+                Bounds::NonEmpty => assert!(set(ParamValue::String(" ".into())).is_err()),
+                Bounds::FiniteOrInfinity => {
+                    assert!(set(ParamValue::Double(f64::INFINITY)).is_ok());
+                    assert!(set(ParamValue::Double(f64::NAN)).is_err());
+                }
+                Bounds::Finite => {}
+            }
+        }
+    }
 
     #[test]
     fn table_get_and_set_agree() {

@@ -27,14 +27,14 @@ use crate::msgs::geometry_msgs::{PointStamped, PoseArray};
 use crate::msgs::nav_msgs::Odometry;
 use crate::msgs::rosgraph_msgs::Clock;
 use crate::msgs::RosMessage;
+use crate::ros::names;
 use crate::ros::outputs::{self, OutMessage};
 
 /// Input topics and their types.
-pub const SOURCE: &str = "/relay/source";
-pub const DESTINATION: &str = "/relay/destination";
-pub const EAVESDROPPERS: &str = "/relay/eavesdroppers";
-pub const ODOMETRY: &str = "/relay/uav/odometry";
-pub const CLOCK: &str = "/clock";
+pub use crate::ros::names::{
+    CLOCK, DESTINATION_IN_ROOT as DESTINATION, EAVESDROPPERS_IN_ROOT as EAVESDROPPERS,
+    ODOMETRY_IN_ROOT as ODOMETRY, SOURCE_IN_ROOT as SOURCE,
+};
 pub const INPUT_TOPICS: [(&str, &str); 5] = [
     (SOURCE, PointStamped::TYPE_NAME),
     (DESTINATION, PointStamped::TYPE_NAME),
@@ -43,26 +43,29 @@ pub const INPUT_TOPICS: [(&str, &str); 5] = [
     (CLOCK, Clock::TYPE_NAME),
 ];
 
+/// The diagnostics' `hardware_id` in a replay: the node's name in the root namespace.
+const REPLAY_HARDWARE_ID: &str = "/relay_planner";
+
 /// Output topics: name, type, QoS (the latched ones transient local, depth 1).
 pub const OUTPUT_TOPICS: [(&str, &str, Qos); 5] = [
     (
-        outputs::PLAN_TOPIC,
+        names::PLAN_IN_ROOT,
         "relay_planner/msg/RelayPlan",
         Qos::LATCHED,
     ),
     (
-        outputs::SETPOINT_TOPIC,
+        names::SETPOINT_IN_ROOT,
         "relay_planner/msg/SlotSetpoint",
         Qos::VOLATILE,
     ),
-    (outputs::PATH_TOPIC, "nav_msgs/msg/Path", Qos::LATCHED),
+    (names::PATH_IN_ROOT, "nav_msgs/msg/Path", Qos::LATCHED),
     (
-        outputs::MARKERS_TOPIC,
+        names::MARKERS_IN_ROOT,
         "visualization_msgs/msg/MarkerArray",
         Qos::LATCHED,
     ),
     (
-        outputs::DIAGNOSTICS_TOPIC,
+        names::DIAGNOSTICS,
         "diagnostic_msgs/msg/DiagnosticArray",
         Qos::VOLATILE,
     ),
@@ -362,7 +365,11 @@ impl Driver {
         let current = self.engine.current().map_or(0, |c| c.plan_id);
         let t = nanos(now);
         self.first_output_s.get_or_insert(now);
-        for m in outputs::messages(o, current, &self.frame_id, now) {
+        let by = outputs::Publisher {
+            frame_id: &self.frame_id,
+            hardware_id: REPLAY_HARDWARE_ID,
+        };
+        for m in outputs::messages(o, current, by, now) {
             let topic = m.topic();
             let json = match &m {
                 OutMessage::Plan(x) => self.put(topic, t, x)?,

@@ -159,8 +159,21 @@ pub struct Diagnostics {
     pub last_solve_time_s: f64,
     pub see_bits_per_joule: f64,
     pub inputs_rejected: u64,
+    /// The newest rejection: the input, why, and the mission-clock time (s).
+    pub last_rejection: Option<Rejection>,
     pub plans_published: u32,
     pub mission_complete: bool,
+}
+
+/// An input the engine refused.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Rejection {
+    /// Which input (`source`, `eavesdroppers`, `odometry`, ...).
+    pub input: String,
+    /// Why, naming the value and the limit.
+    pub reason: String,
+    /// When, on the mission clock (s).
+    pub at_s: f64,
 }
 
 /// What the engine asks the door to do.
@@ -303,7 +316,8 @@ impl Engine {
                 if finite(&position) && finite(&velocity) && position.amax() < MAX_COORDINATE_M {
                     self.odometry = Some((position, velocity));
                 } else {
-                    self.reject(format!("odometry rejected: non-finite or out of range ({position:?}, {velocity:?})"), &mut out);
+                    let reason = format!("non-finite or out of range ({position:?}, {velocity:?})");
+                    self.reject(now_s, "odometry", reason, &mut out);
                 }
             }
             Input::ParameterSet { name, scenario } => {
@@ -333,9 +347,19 @@ impl Engine {
         out
     }
 
-    fn reject(&mut self, msg: String, out: &mut Vec<Output>) {
+    /// Counts and logs a refused input, and reports it on diagnostics at once.
+    fn reject(&mut self, now_s: f64, input: &str, reason: String, out: &mut Vec<Output>) {
         self.diag.inputs_rejected += 1;
-        out.push(Output::Log(Level::Warn, msg));
+        out.push(Output::Log(
+            Level::Warn,
+            format!("{input} rejected: {reason}"),
+        ));
+        self.diag.last_rejection = Some(Rejection {
+            input: input.to_string(),
+            reason,
+            at_s: now_s,
+        });
+        out.push(Output::Diagnostics(self.diag.clone()));
     }
 
     fn want_replan(&mut self, trigger: String) {
@@ -347,7 +371,7 @@ impl Engine {
 
     fn position_input(
         &mut self,
-        _now_s: f64,
+        now_s: f64,
         what: &str,
         ps: Vec<Vector2<f64>>,
         out: &mut Vec<Output>,
@@ -357,7 +381,11 @@ impl Engine {
                 .iter()
                 .any(|p| !finite(p) || p.amax() >= MAX_COORDINATE_M)
         {
-            self.reject(format!("{what} rejected: {} position(s), non-finite, empty or beyond {MAX_COORDINATE_M} m", ps.len()), out);
+            let reason = format!(
+                "{} position(s), non-finite, empty or beyond {MAX_COORDINATE_M} m",
+                ps.len()
+            );
+            self.reject(now_s, what, reason, out);
             return;
         }
         // Compare with what the plan in force (or in flight) was made for.

@@ -1,32 +1,37 @@
 //! The ROS 2 door: the `relay_planner` node on ros2-client / RustDDS.
 //!
-//! Topics (names before remapping):
+//! Topics ([`names`]; relative names resolve in the node's namespace, then remaps apply):
 //! - in (best effort, so reliable and best-effort publishers both match):
-//!   `/relay/source`, `/relay/destination` (`geometry_msgs/msg/PointStamped`),
-//!   `/relay/eavesdroppers` (`geometry_msgs/msg/PoseArray`), `/relay/uav/odometry`
-//!   (`nav_msgs/msg/Odometry`);
-//! - out (reliable): `/relay/plan` (`relay_planner/msg/RelayPlan`, transient local, depth 1),
-//!   `/relay/setpoint` (`relay_planner/msg/SlotSetpoint`), `/relay/path` (`nav_msgs/msg/Path`,
-//!   transient local), `/relay/markers` (`visualization_msgs/msg/MarkerArray`, transient
-//!   local), `/diagnostics` (`diagnostic_msgs/msg/DiagnosticArray`), `/rosout`;
+//!   `relay/source`, `relay/destination` (`geometry_msgs/msg/PointStamped`),
+//!   `relay/eavesdroppers` (`geometry_msgs/msg/PoseArray`), `relay/uav/odometry`
+//!   (`nav_msgs/msg/Odometry`), `/clock` (`rosgraph_msgs/msg/Clock`, with `use_sim_time`);
+//! - out (reliable): `relay/plan` (`relay_planner/msg/RelayPlan`, transient local, depth 1),
+//!   `relay/setpoint` (`relay_planner/msg/SlotSetpoint`), `relay/path` (`nav_msgs/msg/Path`,
+//!   transient local), `relay/markers` (`visualization_msgs/msg/MarkerArray`, transient
+//!   local), `/diagnostics` (`diagnostic_msgs/msg/DiagnosticArray`, every second and at
+//!   once on a plan or a rejected input), `/rosout`;
 //! - service `~/replan` (`std_srvs/srv/Trigger`), i.e. `/relay_planner/replan`.
+//!
+//! SIGINT and SIGTERM stop the node at once, a running solve included.
 //!
 //! Every scenario parameter is declared on the node; a set is validated against the whole
 //! scenario before it is accepted, and a planning parameter triggers a replan.
 
+mod log;
 mod markers;
+pub mod names;
 pub mod outputs;
+pub mod parameters;
 
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
 use futures::StreamExt;
 use nalgebra::Vector2;
-use ros2_client::log::LogLevel;
 use ros2_client::qos::{Durability, History, Reliability, WhenFull};
 use ros2_client::{
     Context, ContextOptions, Message, MessageTypeName, Name, Node, NodeName, NodeOptions,
-    ParameterValue as RosValue, Publisher, QosProfile, ServiceMapping, ServiceTypeName,
+    Publisher, QosProfile, ServiceMapping, ServiceTypeName,
 };
 use thiserror::Error;
 use tokio::sync::mpsc;
@@ -42,6 +47,7 @@ use crate::msgs::visualization_msgs::MarkerArray;
 use crate::msgs::{RelayPlan, SlotSetpoint};
 use crate::params::{self, ParamValue};
 use crate::ros_args::{self, Parsed};
+use log::Logger;
 use outputs::OutMessage;
 
 /// Why the node could not run.
@@ -70,13 +76,46 @@ impl Message for SlotSetpoint {}
 impl Message for TriggerRequest {}
 impl Message for TriggerResponse {}
 
-/// Runs the node until Ctrl-C (blocking).
+/// Diagnostics go out at least this often, as diagnostic_updater's default.
+const DIAGNOSTICS_PERIOD: Duration = Duration::from_secs(1);
+
+/// Runs the node until SIGINT or SIGTERM (blocking).
 pub fn run(ros: Parsed) -> Result<(), NodeError> {
     let rt = tokio::runtime::Builder::new_multi_thread()
         .worker_threads(2)
         .enable_all()
         .build()?;
-    rt.block_on(run_async(ros))
+    let result = rt.block_on(run_async(ros));
+    // A solve still running is abandoned, not waited for: the node leaves at once.
+    rt.shutdown_background();
+    result
+}
+
+/// Resolves when SIGINT or SIGTERM arrives (what `ros2 launch` and systemd send).
+async fn shutdown_signal() {
+    #[cfg(unix)]
+    {
+        use tokio::signal::unix::{signal, SignalKind};
+        match signal(SignalKind::terminate()) {
+            Ok(mut term) => {
+                tokio::select! {
+                    _ = tokio::signal::ctrl_c() => {}
+                    _ = term.recv() => {}
+                }
+            }
+            Err(_) => drop(tokio::signal::ctrl_c().await),
+        }
+    }
+    #[cfg(not(unix))]
+    drop(tokio::signal::ctrl_c().await);
+}
+
+/// The next item of an optional stream; never resolves without one.
+async fn next_if_some<S: futures::Stream + Unpin>(s: &mut Option<S>) -> Option<S::Item> {
+    match s {
+        Some(s) => s.next().await,
+        None => std::future::pending().await,
+    }
 }
 
 /// The scenario from `--params-file` and `-p` arguments, and `use_sim_time`.
@@ -102,33 +141,6 @@ fn scenario_from_args(ros: &Parsed, node_name: &str) -> Result<(Scenario, bool),
     }
     let scenario = params::apply_overrides(&scenario, &overrides)?;
     Ok((scenario, use_sim_time))
-}
-
-fn to_ros(v: &ParamValue) -> RosValue {
-    match v {
-        ParamValue::Bool(b) => RosValue::Boolean(*b),
-        ParamValue::Integer(i) => RosValue::Integer(*i),
-        ParamValue::Double(d) => RosValue::Double(*d),
-        ParamValue::String(s) => RosValue::String(s.clone()),
-        ParamValue::BoolArray(v) => RosValue::BooleanArray(v.clone()),
-        ParamValue::IntegerArray(v) => RosValue::IntegerArray(v.clone()),
-        ParamValue::DoubleArray(v) => RosValue::DoubleArray(v.clone()),
-        ParamValue::StringArray(v) => RosValue::StringArray(v.clone()),
-    }
-}
-
-fn from_ros(v: &RosValue) -> Option<ParamValue> {
-    Some(match v {
-        RosValue::Boolean(b) => ParamValue::Bool(*b),
-        RosValue::Integer(i) => ParamValue::Integer(*i),
-        RosValue::Double(d) => ParamValue::Double(*d),
-        RosValue::String(s) => ParamValue::String(s.clone()),
-        RosValue::BooleanArray(v) => ParamValue::BoolArray(v.clone()),
-        RosValue::IntegerArray(v) => ParamValue::IntegerArray(v.clone()),
-        RosValue::DoubleArray(v) => ParamValue::DoubleArray(v.clone()),
-        RosValue::StringArray(v) => ParamValue::StringArray(v.clone()),
-        RosValue::NotSet | RosValue::ByteArray(_) => return None,
-    })
 }
 
 const fn reliable(durability: Durability, depth: usize) -> QosProfile {
@@ -169,52 +181,31 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
     let context = Context::with_options(ContextOptions::new().domain_id(domain_id))
         .map_err(setup(format!("DDS domain {domain_id}")))?;
 
-    // Parameters: declared from the scenario; a set is checked against a copy of the whole
-    // scenario (so an invalid set changes nothing) and then handed to the engine.
+    // Parameters: served by our own services (`parameters`), on the live scenario that the
+    // node also reads its frame from.
     let shared = Arc::new(Mutex::new(scenario.clone()));
     let (param_tx, mut param_rx) = mpsc::unbounded_channel::<(String, Scenario)>();
-    let mut options = NodeOptions::new()
-        .enable_rosout(true)
-        .start_parameter_services(true);
-    for (name, value) in params::parameters(&scenario) {
-        options = options.declare_parameter(name, to_ros(&value));
-    }
-    let check = Arc::clone(&shared);
-    options = options.parameter_validator(Box::new(move |name, value| {
-        let Some(v) = from_ros(value) else {
-            return Err(format!("parameter '{name}': unsupported value type"));
-        };
-        let mut s = check
-            .lock()
-            .map_err(|_| "parameter lock poisoned".to_string())?
-            .clone();
-        params::set_parameter(&mut s, name, &v).map_err(|e| e.to_string())
-    }));
-    let apply = Arc::clone(&shared);
-    options = options.parameter_set_action(Box::new(move |name, value| {
-        let Some(v) = from_ros(value) else {
-            return Ok(());
-        };
-        let mut s = apply
-            .lock()
-            .map_err(|_| "parameter lock poisoned".to_string())?;
-        params::set_parameter(&mut s, name, &v).map_err(|e| e.to_string())?;
-        let _ = param_tx.send((name.to_string(), s.clone()));
-        Ok(())
-    }));
+    let options = NodeOptions::new()
+        .enable_rosout(ros.rosout_logs())
+        .start_parameter_services(false);
     let mut node = context
         .new_node(
             NodeName::new(&namespace, &node_name).map_err(setup("node name"))?,
             options,
         )
         .map_err(setup("node"))?;
-    if use_sim_time {
-        node.set_parameter("use_sim_time", RosValue::Boolean(true))
-            .map_err(|e| NodeError::Setup {
-                what: "use_sim_time".into(),
-                detail: e,
+    let service_qos = reliable(Durability::Volatile, 10);
+    let parameter_services =
+        parameters::Services::create(&mut node, &ros.fully_qualified_name(), &service_qos)
+            .map_err(|(what, detail)| NodeError::Setup {
+                what: format!("parameter service {what}"),
+                detail,
             })?;
-    }
+    let store = parameters::Store {
+        scenario: Arc::clone(&shared),
+        use_sim_time,
+    };
+    tokio::spawn(parameter_services.serve(store, param_tx));
 
     let topic = |node: &mut Node, name: &str, pkg: &str, ty: &str, qos: &QosProfile| {
         let n = topic_name(&ros, name)?;
@@ -225,29 +216,29 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
     let volatile = reliable(Durability::Volatile, 10);
     let t_plan = topic(
         &mut node,
-        "/relay/plan",
+        names::PLAN,
         "relay_planner",
         "RelayPlan",
         &latched,
     )?;
     let t_setpoint = topic(
         &mut node,
-        "/relay/setpoint",
+        names::SETPOINT,
         "relay_planner",
         "SlotSetpoint",
         &volatile,
     )?;
-    let t_path = topic(&mut node, "/relay/path", "nav_msgs", "Path", &latched)?;
+    let t_path = topic(&mut node, names::PATH, "nav_msgs", "Path", &latched)?;
     let t_markers = topic(
         &mut node,
-        "/relay/markers",
+        names::MARKERS,
         "visualization_msgs",
         "MarkerArray",
         &latched,
     )?;
     let t_diag = topic(
         &mut node,
-        "/diagnostics",
+        names::DIAGNOSTICS,
         "diagnostic_msgs",
         "DiagnosticArray",
         &volatile,
@@ -255,68 +246,79 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
     let out = Outputs {
         plan: node
             .create_publisher(&t_plan, None)
-            .map_err(setup("publisher /relay/plan"))?,
+            .map_err(setup("publisher relay/plan"))?,
         setpoint: node
             .create_publisher(&t_setpoint, None)
-            .map_err(setup("publisher /relay/setpoint"))?,
+            .map_err(setup("publisher relay/setpoint"))?,
         path: node
             .create_publisher(&t_path, None)
-            .map_err(setup("publisher /relay/path"))?,
+            .map_err(setup("publisher relay/path"))?,
         markers: node
             .create_publisher(&t_markers, None)
-            .map_err(setup("publisher /relay/markers"))?,
+            .map_err(setup("publisher relay/markers"))?,
         diagnostics: node
             .create_publisher(&t_diag, None)
             .map_err(setup("publisher /diagnostics"))?,
     };
     let t_src = topic(
         &mut node,
-        "/relay/source",
+        names::SOURCE,
         "geometry_msgs",
         "PointStamped",
         &INPUT_QOS,
     )?;
     let t_dst = topic(
         &mut node,
-        "/relay/destination",
+        names::DESTINATION,
         "geometry_msgs",
         "PointStamped",
         &INPUT_QOS,
     )?;
     let t_eve = topic(
         &mut node,
-        "/relay/eavesdroppers",
+        names::EAVESDROPPERS,
         "geometry_msgs",
         "PoseArray",
         &INPUT_QOS,
     )?;
     let t_odo = topic(
         &mut node,
-        "/relay/uav/odometry",
+        names::ODOMETRY,
         "nav_msgs",
         "Odometry",
         &INPUT_QOS,
     )?;
     // ros2-client's own /clock reader is typed builtin_interfaces/Time and does not match
-    // rosgraph_msgs/Clock publishers, so the node keeps simulated time itself.
-    let t_clock = topic(&mut node, "/clock", "rosgraph_msgs", "Clock", &INPUT_QOS)?;
-    let sub_clock = node
-        .create_subscription::<Clock>(&t_clock, None)
-        .map_err(setup("subscription /clock"))?;
+    // rosgraph_msgs/Clock publishers, so the node keeps simulated time itself, and reads
+    // /clock only with use_sim_time.
+    let sub_clock = if use_sim_time {
+        let t_clock = topic(
+            &mut node,
+            names::CLOCK,
+            "rosgraph_msgs",
+            "Clock",
+            &INPUT_QOS,
+        )?;
+        let sub = node
+            .create_subscription::<Clock>(&t_clock, None)
+            .map_err(setup("subscription /clock"))?;
+        Some(sub)
+    } else {
+        None
+    };
     let sub_src = node
         .create_subscription::<PointStamped>(&t_src, None)
-        .map_err(setup("subscription /relay/source"))?;
+        .map_err(setup("subscription relay/source"))?;
     let sub_dst = node
         .create_subscription::<PointStamped>(&t_dst, None)
-        .map_err(setup("subscription /relay/destination"))?;
+        .map_err(setup("subscription relay/destination"))?;
     let sub_eve = node
         .create_subscription::<PoseArray>(&t_eve, None)
-        .map_err(setup("subscription /relay/eavesdroppers"))?;
+        .map_err(setup("subscription relay/eavesdroppers"))?;
     let sub_odo = node
         .create_subscription::<Odometry>(&t_odo, None)
-        .map_err(setup("subscription /relay/uav/odometry"))?;
-    let service_qos = reliable(Durability::Volatile, 10);
-    let replan_name = topic_name(&ros, "~/replan")?;
+        .map_err(setup("subscription relay/uav/odometry"))?;
+    let replan_name = topic_name(&ros, names::REPLAN_SERVICE)?;
     let server = node
         .create_server::<TriggerRequest, TriggerResponse>(
             ServiceMapping::Enhanced,
@@ -329,31 +331,23 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
     let spinner = node.spinner().map_err(setup("spinner"))?;
     tokio::spawn(spinner.spin());
 
-    let log = |node: &Node, level: Level, msg: &str| {
-        eprintln!(
-            "[{}] [{node_name}]: {msg}",
-            match level {
-                Level::Info => "INFO",
-                Level::Warn => "WARN",
-                Level::Error => "ERROR",
-            }
-        );
-        let lvl = match level {
-            Level::Info => LogLevel::Info,
-            Level::Warn => LogLevel::Warn,
-            Level::Error => LogLevel::Error,
-        };
-        ros2_client::rosout!(*node, lvl, "{}", msg);
+    let logger = Logger {
+        name: log::logger_name(&namespace, &node_name),
+        console: ros.stdout_logs(),
+        rosout: ros.rosout_logs(),
     };
+    let log = |node: &Node, level: Level, msg: &str| logger.log(node, level, msg);
+    let hardware_id = ros.fully_qualified_name();
 
-    let mut clock_stream = Box::pin(sub_clock.async_stream());
+    let mut shutdown = Box::pin(shutdown_signal());
+    let mut clock_stream = sub_clock.as_ref().map(|s| Box::pin(s.async_stream()));
     let mut sim_now: Option<f64> = None;
     let wall_now = || node.time_now_not_simulated().to_nanos() as f64 * 1e-9;
     // With simulated time the mission starts at the first /clock.
     while use_sim_time && sim_now.is_none() {
         tokio::select! {
-            Some(Ok((c, _))) = clock_stream.next() => sim_now = Some(c.clock.as_secs_f64()),
-            _ = tokio::signal::ctrl_c() => return Ok(()),
+            Some(Ok((c, _))) = next_if_some(&mut clock_stream) => sim_now = Some(c.clock.as_secs_f64()),
+            _ = &mut shutdown => return Ok(()),
         }
     }
     let now_s = |sim_now: Option<f64>| {
@@ -395,22 +389,28 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
     let mut eve_stream = Box::pin(sub_eve.async_stream());
     let mut odo_stream = Box::pin(sub_odo.async_stream());
     let mut req_stream = Box::pin(server.receive_request_stream());
-    let mut ctrl_c = Box::pin(tokio::signal::ctrl_c());
     let mut tick = tokio::time::interval(Duration::from_millis(10));
     tick.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Skip);
+    let mut diagnostics_tick = tokio::time::interval(DIAGNOSTICS_PERIOD);
+    diagnostics_tick.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
     loop {
         for o in pending.drain(..) {
             match o {
                 Output::SolveRequested(req) => spawn_solve(req),
                 Output::Log(level, msg) => log(&node, level, &msg),
                 Output::MissionComplete => {}
-                other => publish(&out, &engine, other, &frame(), now_s(sim_now)),
+                other => publish(&out, &engine, other, &frame(), &hardware_id, now_s(sim_now)),
             }
         }
         let input = tokio::select! {
-            _ = &mut ctrl_c => break,
+            _ = &mut shutdown => break,
             _ = tick.tick() => Input::Tick,
-            Some(c) = clock_stream.next() => match c {
+            _ = diagnostics_tick.tick() => {
+                let d = Output::Diagnostics(engine.diagnostics().clone());
+                publish(&out, &engine, d, &frame(), &hardware_id, now_s(sim_now));
+                continue;
+            }
+            Some(c) = next_if_some(&mut clock_stream) => match c {
                 Ok((c, _)) => { sim_now = Some(c.clock.as_secs_f64()); Input::Tick }
                 Err(e) => { log(&node, Level::Warn, &format!("/clock: {e:?}")); continue }
             },
@@ -418,22 +418,22 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
             Some((name, s)) = param_rx.recv() => Input::ParameterSet { name, scenario: Box::new(s) },
             Some(m) = src_stream.next() => match m {
                 Ok((p, _)) => Input::Source(Vector2::new(p.point.x, p.point.y)),
-                Err(e) => { log(&node, Level::Warn, &format!("/relay/source: {e:?}")); continue }
+                Err(e) => { log(&node, Level::Warn, &format!("{}: {e:?}", names::SOURCE)); continue }
             },
             Some(m) = dst_stream.next() => match m {
                 Ok((p, _)) => Input::Destination(Vector2::new(p.point.x, p.point.y)),
-                Err(e) => { log(&node, Level::Warn, &format!("/relay/destination: {e:?}")); continue }
+                Err(e) => { log(&node, Level::Warn, &format!("{}: {e:?}", names::DESTINATION)); continue }
             },
             Some(m) = eve_stream.next() => match m {
                 Ok((p, _)) => Input::Eavesdroppers(p.poses.iter().map(|q| Vector2::new(q.position.x, q.position.y)).collect()),
-                Err(e) => { log(&node, Level::Warn, &format!("/relay/eavesdroppers: {e:?}")); continue }
+                Err(e) => { log(&node, Level::Warn, &format!("{}: {e:?}", names::EAVESDROPPERS)); continue }
             },
             Some(m) = odo_stream.next() => match m {
                 Ok((o, _)) => Input::Odometry {
                     position: Vector2::new(o.pose.pose.position.x, o.pose.pose.position.y),
                     velocity: Vector2::new(o.twist.twist.linear.x, o.twist.twist.linear.y),
                 },
-                Err(e) => { log(&node, Level::Warn, &format!("/relay/uav/odometry: {e:?}")); continue }
+                Err(e) => { log(&node, Level::Warn, &format!("{}: {e:?}", names::ODOMETRY)); continue }
             },
             Some(r) = req_stream.next() => match r {
                 Ok((id, _)) => {
@@ -454,9 +454,20 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
     Ok(())
 }
 
-fn publish(out: &Outputs, engine: &Engine, o: Output, frame_id: &str, now_s: f64) {
+fn publish(
+    out: &Outputs,
+    engine: &Engine,
+    o: Output,
+    frame_id: &str,
+    hardware_id: &str,
+    now_s: f64,
+) {
     let current = engine.current().map_or(0, |c| c.plan_id);
-    for m in outputs::messages(&o, current, frame_id, now_s) {
+    let by = outputs::Publisher {
+        frame_id,
+        hardware_id,
+    };
+    for m in outputs::messages(&o, current, by, now_s) {
         // Publishing is best effort, as before: a failed write is not fatal.
         match m {
             OutMessage::Plan(msg) => drop(out.plan.publish(msg)),

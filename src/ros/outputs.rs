@@ -11,13 +11,7 @@ use crate::msgs::visualization_msgs::MarkerArray;
 use crate::msgs::{plan_message, PlanMeta, RelayPlan, SlotSetpoint};
 
 use super::markers;
-
-/// Output topics (names before remapping).
-pub const PLAN_TOPIC: &str = "/relay/plan";
-pub const SETPOINT_TOPIC: &str = "/relay/setpoint";
-pub const PATH_TOPIC: &str = "/relay/path";
-pub const MARKERS_TOPIC: &str = "/relay/markers";
-pub const DIAGNOSTICS_TOPIC: &str = "/diagnostics";
+use super::names;
 
 /// One message the node publishes.
 #[derive(Debug, Clone, PartialEq)]
@@ -30,21 +24,35 @@ pub enum OutMessage {
 }
 
 impl OutMessage {
-    /// The topic it is published on.
+    /// The topic it is published on, as resolved in the root namespace (bags).
     pub fn topic(&self) -> &'static str {
         match self {
-            OutMessage::Plan(_) => PLAN_TOPIC,
-            OutMessage::Setpoint(_) => SETPOINT_TOPIC,
-            OutMessage::Path(_) => PATH_TOPIC,
-            OutMessage::Markers(_) => MARKERS_TOPIC,
-            OutMessage::Diagnostics(_) => DIAGNOSTICS_TOPIC,
+            OutMessage::Plan(_) => names::PLAN_IN_ROOT,
+            OutMessage::Setpoint(_) => names::SETPOINT_IN_ROOT,
+            OutMessage::Path(_) => names::PATH_IN_ROOT,
+            OutMessage::Markers(_) => names::MARKERS_IN_ROOT,
+            OutMessage::Diagnostics(_) => names::DIAGNOSTICS,
         }
     }
 }
 
+/// Who publishes: the frame of every header and the diagnostics' `hardware_id`.
+#[derive(Debug, Clone, Copy)]
+pub struct Publisher<'a> {
+    pub frame_id: &'a str,
+    /// The node's fully qualified name, so a fleet's diagnostics tell their planners apart.
+    pub hardware_id: &'a str,
+}
+
 /// The messages of one engine output at `now_s` (empty for solve requests, logs and the
 /// mission-complete event); `current_plan_id` is the engine's plan in force (0: none).
-pub fn messages(o: &Output, current_plan_id: u32, frame_id: &str, now_s: f64) -> Vec<OutMessage> {
+pub fn messages(
+    o: &Output,
+    current_plan_id: u32,
+    by: Publisher<'_>,
+    now_s: f64,
+) -> Vec<OutMessage> {
+    let frame_id = by.frame_id;
     let stamp = Time::from_secs_f64(now_s);
     let header = Header {
         stamp,
@@ -110,19 +118,25 @@ pub fn messages(o: &Output, current_plan_id: u32, frame_id: &str, now_s: f64) ->
                 key: k.to_string(),
                 value: v,
             };
+            let mut values = vec![
+                kv("last_solve_time_s", format!("{:.3}", d.last_solve_time_s)),
+                kv("see_bits_per_joule", format!("{:.1}", d.see_bits_per_joule)),
+                kv("inputs_rejected", d.inputs_rejected.to_string()),
+                kv("plans_published", d.plans_published.to_string()),
+                kv("mission_complete", d.mission_complete.to_string()),
+                kv("current_plan_id", current_plan_id.to_string()),
+            ];
+            if let Some(r) = &d.last_rejection {
+                values.push(kv("last_rejected_input", r.input.clone()));
+                values.push(kv("last_rejected_reason", r.reason.clone()));
+                values.push(kv("last_rejected_at_s", format!("{:.3}", r.at_s)));
+            }
             let status = DiagnosticStatus {
                 level,
                 name: "relay_planner: planner".into(),
                 message: d.solver_status.clone(),
-                hardware_id: String::new(),
-                values: vec![
-                    kv("last_solve_time_s", format!("{:.3}", d.last_solve_time_s)),
-                    kv("see_bits_per_joule", format!("{:.1}", d.see_bits_per_joule)),
-                    kv("inputs_rejected", d.inputs_rejected.to_string()),
-                    kv("plans_published", d.plans_published.to_string()),
-                    kv("mission_complete", d.mission_complete.to_string()),
-                    kv("current_plan_id", current_plan_id.to_string()),
-                ],
+                hardware_id: by.hardware_id.to_string(),
+                values,
             };
             vec![OutMessage::Diagnostics(DiagnosticArray {
                 header,
