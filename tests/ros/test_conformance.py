@@ -1,0 +1,194 @@
+"""The node as the `ros2` CLI, a late joiner and a fleet see it (ROS 2 Jazzy conformance).
+
+Each test starts its own node in its own namespace and talks to it with the calls the real
+CLI makes. Run with the environment of scripts/setup_ros_venv.sh:
+
+    source build/ros/env.sh && python -m pytest tests/ros -v
+"""
+
+import signal
+import time
+
+import pytest
+import rclpy
+from diagnostic_msgs.msg import DiagnosticArray
+from rcl_interfaces.msg import Log, Parameter, ParameterEvent, ParameterType, ParameterValue
+from rcl_interfaces.srv import DescribeParameters, GetParameters, ListParameters, SetParameters
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from std_srvs.srv import Trigger
+
+from relay_planner.msg import RelayPlan
+from test_node import LATCHED, Node_, call, spin_until
+
+VOLATILE = QoSProfile(depth=10, durability=DurabilityPolicy.VOLATILE, reliability=ReliabilityPolicy.RELIABLE)
+ROSOUT = QoSProfile(depth=1000, durability=DurabilityPolicy.TRANSIENT_LOCAL, reliability=ReliabilityPolicy.RELIABLE)
+
+
+@pytest.fixture(scope="module")
+def ros():
+    rclpy.init()
+    node = Node("relay_planner_conformance")
+    yield node
+    node.destroy_node()
+    rclpy.shutdown()
+
+
+def in_ns(ns, **kw):
+    return Node_(extra=["-r", f"__ns:={ns}"], **kw)
+
+
+def diagnostics_of(ros, hardware_id):
+    """A list that fills with the planner statuses of one node on /diagnostics."""
+    got = []
+
+    def keep(msg):
+        for s in msg.status:
+            if s.hardware_id == hardware_id:
+                got.append((time.time(), s))
+
+    ros.create_subscription(DiagnosticArray, "/diagnostics", keep, VOLATILE)
+    return got
+
+
+def value(status, key):
+    return next(kv.value for kv in status.values if kv.key == key)
+
+
+def test_every_parameter_in_one_get_and_one_describe(ros):
+    """What `ros2 param dump` and `ros2 param list --param-type` send: all names at once.
+    The replies are several kilobytes, so they cross the wire in fragments."""
+    node = in_ns("/dump")
+    try:
+        names = call(ros, ListParameters, "/dump/relay_planner/list_parameters", ListParameters.Request()).result.names
+        assert len(names) >= 26, names
+        got = call(ros, GetParameters, "/dump/relay_planner/get_parameters", GetParameters.Request(names=names), timeout=10)
+        assert len(got.values) == len(names)
+        assert all(v.type != 0 for v in got.values), "every declared parameter has a value"
+        described = call(
+            ros, DescribeParameters, "/dump/relay_planner/describe_parameters", DescribeParameters.Request(names=names), timeout=10
+        )
+        assert [d.name for d in described.descriptors] == list(names)
+        by_name = {d.name: d for d in described.descriptors}
+        assert all(d.description and "not implemented" not in d.description for d in described.descriptors)
+        assert "[s]" in by_name["horizon_s"].description
+        assert by_name["max_iterations"].integer_range[0].from_value == 1
+        assert by_name["replan_threshold_m"].floating_point_range[0].from_value == 0.0
+        assert by_name["use_sim_time"].read_only
+        # The same client keeps getting answers after a large reply.
+        again = call(ros, GetParameters, "/dump/relay_planner/get_parameters", GetParameters.Request(names=["horizon_s"]))
+        assert again.values[0].double_value == 60.0
+        # A set is announced on /parameter_events (volatile, as rclcpp's).
+        events = []
+        ros.create_subscription(ParameterEvent, "/parameter_events", events.append, VOLATILE)
+        spin_until(ros, lambda: False, 1.0)
+        c2 = Parameter(name="c2", value=ParameterValue(type=ParameterType.PARAMETER_DOUBLE, double_value=2300.0))
+        r = call(ros, SetParameters, "/dump/relay_planner/set_parameters", SetParameters.Request(parameters=[c2]))
+        assert r.results[0].successful, r.results[0].reason
+        mine = lambda: [e for e in events if e.node == "/dump/relay_planner"]
+        assert spin_until(ros, mine, 5)
+        assert [(p.name, p.value.double_value) for p in mine()[0].changed_parameters] == [("c2", 2300.0)]
+    finally:
+        node.stop()
+
+
+def test_late_joiners_get_the_newest_plan_only(ros):
+    """Plans made while nobody listens: a late transient-local subscriber gets exactly the
+    newest one, a late volatile one none of the old ones."""
+    node = in_ns("/late", iterations=3)
+    try:
+        diags = diagnostics_of(ros, "/late/relay_planner")
+        assert spin_until(ros, lambda: diags and int(value(diags[-1][1], "plans_published")) >= 1, 60), node.text()
+        for _ in range(4):
+            before = int(value(diags[-1][1], "plans_published"))
+            assert call(ros, Trigger, "/late/relay_planner/replan", Trigger.Request()).success
+            assert spin_until(ros, lambda: int(value(diags[-1][1], "plans_published")) > before, 30), node.text()
+        newest_id = int(value(diags[-1][1], "current_plan_id"))
+        assert newest_id >= 5
+        durable, volatile = [], []
+        ros.create_subscription(RelayPlan, "/late/relay/plan", durable.append, LATCHED)
+        ros.create_subscription(RelayPlan, "/late/relay/plan", volatile.append, VOLATILE)
+        spin_until(ros, lambda: False, 5.0)
+        assert [p.plan_id for p in durable] == [newest_id]
+        assert volatile == []
+    finally:
+        node.stop()
+
+
+def test_a_fleet_is_one_namespace_per_uav(ros):
+    """Two planners, no remaps: each in its namespace, topics and /rosout name included."""
+    logs = []
+    ros.create_subscription(Log, "/rosout", logs.append, ROSOUT)
+    uav1, uav2 = in_ns("/uav1"), in_ns("/uav2")
+    try:
+        plans = {"/uav1": [], "/uav2": []}
+        for ns, got in plans.items():
+            ros.create_subscription(RelayPlan, f"{ns}/relay/plan", got.append, LATCHED)
+        assert spin_until(ros, lambda: all(plans.values()), 60), uav1.text() + uav2.text()
+        topics = dict(ros.get_topic_names_and_types())
+        for ns in plans:
+            for t in ("relay/plan", "relay/setpoint", "relay/path", "relay/markers", "relay/source", "relay/eavesdroppers"):
+                assert f"{ns}/{t}" in topics, f"{ns}/{t} missing: {sorted(topics)}"
+        assert "/relay/plan" not in topics
+        nodes = ros.get_node_names_and_namespaces()
+        assert ("relay_planner", "/uav1") in nodes and ("relay_planner", "/uav2") in nodes
+        assert spin_until(ros, lambda: {"uav1.relay_planner", "uav2.relay_planner"} <= {m.name for m in logs}, 10)
+    finally:
+        uav1.stop()
+        uav2.stop()
+    assert "uav1.relay_planner" in uav1.text(), "console lines carry the logger name"
+
+
+def test_sigterm_leaves_the_graph_within_two_seconds(ros):
+    node = in_ns("/term")
+    try:
+        assert spin_until(ros, lambda: ("relay_planner", "/term") in ros.get_node_names_and_namespaces(), 30)
+        t0 = time.time()
+        node.proc.send_signal(signal.SIGTERM)
+        node.proc.wait(timeout=5)
+        gone = spin_until(ros, lambda: ("relay_planner", "/term") not in ros.get_node_names_and_namespaces(), 5)
+        elapsed = time.time() - t0
+        assert node.proc.returncode == 0, node.text()
+        assert gone and elapsed < 2.0, f"still in the graph {elapsed:.2f} s after SIGTERM"
+        assert "shutting down" in node.text()
+    finally:
+        node.stop()
+
+
+def test_sigterm_during_a_long_solve_stops_at_once(ros):
+    node = Node_(horizon=450.0, iterations=200, extra=["-r", "__ns:=/busy"])
+    try:
+        time.sleep(3.0)  # the start-up solve of 450 slots is running
+        t0 = time.time()
+        node.proc.send_signal(signal.SIGTERM)
+        node.proc.wait(timeout=5)
+        assert time.time() - t0 < 2.0
+    finally:
+        node.stop()
+
+
+def test_diagnostics_every_second_with_what_was_rejected(ros):
+    from geometry_msgs.msg import PointStamped
+
+    node = in_ns("/diag")
+    try:
+        diags = diagnostics_of(ros, "/diag/relay_planner")
+        assert spin_until(ros, lambda: diags, 30), node.text()
+        t0 = time.time()
+        spin_until(ros, lambda: False, 5.0)
+        stamps = [t for t, _ in diags if t >= t0 - 1.5]
+        gaps = [b - a for a, b in zip(stamps, stamps[1:])]
+        assert len(stamps) >= 4 and max(gaps) < 1.5, gaps
+        bad = PointStamped()
+        bad.point.x = float("nan")
+        pub = ros.create_publisher(PointStamped, "/diag/relay/source", 10)
+        n = len(diags)
+        t_sent = time.time()
+        pub.publish(bad)
+        assert spin_until(ros, lambda: any(value(s, "inputs_rejected") != "0" for _, s in diags[n:]), 5)
+        t_seen, status = next((t, s) for t, s in diags[n:] if value(s, "inputs_rejected") != "0")
+        assert t_seen - t_sent < 1.0, "a rejection is reported at once, not with the next plan"
+        assert value(status, "last_rejected_input") == "source"
+        assert "non-finite" in value(status, "last_rejected_reason")
+    finally:
+        node.stop()
