@@ -81,7 +81,11 @@ mod tests {
             initial_buffer_bits: 0.0,
         }
         .without_negative_zeros();
-        for x in [plan.source_power_w[0], plan.relay_power_w[0], plan.receive_fraction[0]] {
+        for x in [
+            plan.source_power_w[0],
+            plan.relay_power_w[0],
+            plan.receive_fraction[0],
+        ] {
             assert!(x.is_sign_positive(), "{x}");
         }
     }
