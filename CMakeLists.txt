@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.8)
+cmake_minimum_required(VERSION 3.16)
 project(relay_planner)
 
 # ROS 2 Jazzy package: the relay_planner interfaces (msg/) generated with rosidl, plus the
@@ -21,17 +21,28 @@ rosidl_generate_interfaces(${PROJECT_NAME}
 ament_export_dependencies(rosidl_default_runtime)
 
 # --- The Rust node --------------------------------------------------------------------------
-set(RELAY_PLANNER_NODE_BINARY "${CMAKE_CURRENT_SOURCE_DIR}/target/release/relay_planner"
-  CACHE FILEPATH "The relay_planner executable to install as lib/relay_planner/relay_planner_node")
 option(RELAY_PLANNER_BUILD_RUST
-  "Run 'cargo build --release' in the source tree as part of the build" ON)
+  "Run 'cargo build --release' as part of the build, into the build directory" ON)
+# cargo's target directory is colcon's build directory, not the source tree.
+set(RELAY_PLANNER_CARGO_TARGET_DIR "${CMAKE_CURRENT_BINARY_DIR}/cargo")
+if(RELAY_PLANNER_BUILD_RUST)
+  set(_relay_planner_default_binary "${RELAY_PLANNER_CARGO_TARGET_DIR}/release/relay_planner")
+else()
+  set(_relay_planner_default_binary "${CMAKE_CURRENT_SOURCE_DIR}/target/release/relay_planner")
+endif()
+set(RELAY_PLANNER_NODE_BINARY "${_relay_planner_default_binary}"
+  CACHE FILEPATH "The relay_planner executable to install as lib/relay_planner/relay_planner_node")
 
 if(RELAY_PLANNER_BUILD_RUST)
   find_program(CARGO_EXECUTABLE cargo)
   if(CARGO_EXECUTABLE)
-    # cargo is incremental: a no-op when target/release/relay_planner is up to date.
+    # cargo is incremental: a no-op when the binary is up to date. The installed node has no
+    # debug information (the developers' release profile keeps it for profiling).
     add_custom_target(relay_planner_cargo ALL
-      COMMAND "${CARGO_EXECUTABLE}" build --release
+      COMMAND "${CMAKE_COMMAND}" -E env CARGO_PROFILE_RELEASE_DEBUG=0
+        CARGO_PROFILE_RELEASE_STRIP=debuginfo
+        "${CARGO_EXECUTABLE}" build --release --locked --bin relay_planner
+        --target-dir "${RELAY_PLANNER_CARGO_TARGET_DIR}"
       WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}"
       COMMENT "cargo build --release (relay_planner node)"
       USES_TERMINAL
