@@ -17,12 +17,14 @@
 //! Every scenario parameter is declared on the node; a set is validated against the whole
 //! scenario before it is accepted, and a planning parameter triggers a replan.
 
+pub mod discovery;
 mod log;
 mod markers;
 pub mod names;
 pub mod outputs;
 pub mod parameters;
 
+use std::net::Ipv4Addr;
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 
@@ -33,6 +35,7 @@ use ros2_client::{
     Context, ContextOptions, Message, MessageTypeName, Name, Node, NodeName, NodeOptions,
     Publisher, QosProfile, ServiceMapping, ServiceTypeName,
 };
+use rustdds::DomainParticipantBuilder;
 use thiserror::Error;
 use tokio::sync::mpsc;
 
@@ -55,6 +58,8 @@ use outputs::OutMessage;
 pub enum NodeError {
     #[error(transparent)]
     Args(#[from] ros_args::RosArgsError),
+    #[error(transparent)]
+    Discovery(#[from] discovery::DiscoveryError),
     #[error(transparent)]
     Params(#[from] params::ParamsError),
     #[error("ROS 2 setup failed ({what}): {detail}")]
@@ -178,8 +183,24 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
     let namespace = ros.effective_namespace().to_string();
     let (scenario, use_sim_time) = scenario_from_args(&ros, &node_name)?;
     let domain_id = ros_args::domain_id_from_env(std::env::var("ROS_DOMAIN_ID").ok().as_deref())?;
-    let context = Context::with_options(ContextOptions::new().domain_id(domain_id))
-        .map_err(setup(format!("DDS domain {domain_id}")))?;
+    let env = |name: &str| std::env::var(name).ok();
+    let discovery = discovery::from_env(
+        env("ROS_AUTOMATIC_DISCOVERY_RANGE").as_deref(),
+        env("ROS_LOCALHOST_ONLY").as_deref(),
+        env("ROS_STATIC_PEERS").as_deref(),
+    )?;
+    let context = match discovery.range {
+        // Only the loopback interface is used and advertised.
+        discovery::Range::Localhost => {
+            let participant = DomainParticipantBuilder::new(domain_id)
+                .with_only_networks([Ipv4Addr::LOCALHOST])
+                .build()
+                .map_err(setup(format!("DDS domain {domain_id} (localhost only)")))?;
+            Context::from_domain_participant(participant)
+        }
+        _ => Context::with_options(ContextOptions::new().domain_id(domain_id)),
+    }
+    .map_err(setup(format!("DDS domain {domain_id}")))?;
 
     // Parameters: served by our own services (`parameters`), on the live scenario that the
     // node also reads its frame from.
@@ -205,7 +226,7 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
         scenario: Arc::clone(&shared),
         use_sim_time,
     };
-    tokio::spawn(parameter_services.serve(store, param_tx));
+    let parameter_task = tokio::spawn(parameter_services.serve(store, param_tx));
 
     let topic = |node: &mut Node, name: &str, pkg: &str, ty: &str, qos: &QosProfile| {
         let n = topic_name(&ros, name)?;
@@ -329,7 +350,7 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
         )
         .map_err(setup("service replan"))?;
     let spinner = node.spinner().map_err(setup("spinner"))?;
-    tokio::spawn(spinner.spin());
+    let spinner_task = tokio::spawn(spinner.spin());
 
     let logger = Logger {
         name: log::logger_name(&namespace, &node_name),
@@ -339,6 +360,15 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
     let log = |node: &Node, level: Level, msg: &str| logger.log(node, level, msg);
     let hardware_id = ros.fully_qualified_name();
 
+    if !discovery.static_peers.is_empty() {
+        let peers = discovery.static_peers.join(";");
+        let msg = format!(
+            "ROS_STATIC_PEERS={peers} is not used: RustDDS takes no static peers; peers \
+             are found by multicast discovery (ROS_AUTOMATIC_DISCOVERY_RANGE={})",
+            discovery.range.as_env()
+        );
+        log(&node, Level::Warn, &msg);
+    }
     let mut shutdown = Box::pin(shutdown_signal());
     let mut clock_stream = sub_clock.as_ref().map(|s| Box::pin(s.async_stream()));
     let mut sim_now: Option<f64> = None;
@@ -451,6 +481,12 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
     }
     log(&node, Level::Info, "shutting down");
     node.stop_spinner();
+    // The tasks hold the DDS participant too: end them so that it is dropped here, which
+    // tells the graph the node has left, instead of letting peers wait for its lease to end.
+    parameter_task.abort();
+    spinner_task.abort();
+    drop(parameter_task.await);
+    drop(spinner_task.await);
     Ok(())
 }
 
