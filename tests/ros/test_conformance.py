@@ -182,6 +182,7 @@ def test_diagnostics_every_second_with_what_was_rejected(ros):
         bad = PointStamped()
         bad.point.x = float("nan")
         pub = ros.create_publisher(PointStamped, "/diag/relay/source", 10)
+        assert spin_until(ros, lambda: pub.get_subscription_count() > 0, 10)
         n = len(diags)
         t_sent = time.time()
         pub.publish(bad)
@@ -192,3 +193,25 @@ def test_diagnostics_every_second_with_what_was_rejected(ros):
         assert "non-finite" in value(status, "last_rejected_reason")
     finally:
         node.stop()
+
+
+def test_clock_is_read_only_with_sim_time_and_has_one_type(ros):
+    """A node on wall time reads no /clock; one on simulated time reads it as
+    rosgraph_msgs/msg/Clock, the only type /clock then has."""
+    wall = in_ns("/wall")
+    sim = Node_(extra=["-r", "__ns:=/sim", "-p", "use_sim_time:=true"])
+    try:
+        def clock_readers():
+            return [(e.node_namespace, e.topic_type) for e in ros.get_subscriptions_info_by_topic("/clock")]
+
+        nodes = lambda: ros.get_node_names_and_namespaces()
+        assert spin_until(ros, lambda: {("relay_planner", "/wall"), ("relay_planner", "/sim")} <= set(nodes()), 30)
+        assert spin_until(ros, lambda: ("/sim", "rosgraph_msgs/msg/Clock") in clock_readers(), 10), clock_readers()
+        spin_until(ros, lambda: False, 2.0)
+        readers = clock_readers()
+        assert [r for r in readers if r[0] == "/wall"] == [], readers
+        assert {t for _, t in readers} == {"rosgraph_msgs/msg/Clock"}, readers
+        assert dict(ros.get_topic_names_and_types())["/clock"] == ["rosgraph_msgs/msg/Clock"]
+    finally:
+        wall.stop()
+        sim.stop()
