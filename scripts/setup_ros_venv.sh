@@ -82,6 +82,11 @@ REQUIREMENTS=(
   numpy
   pytest
   rosbags
+  colcon-core
+  colcon-cmake
+  colcon-ros
+  colcon-package-selection
+  colcon-output
 )
 
 # --- 0. prerequisites ------------------------------------------------------------------------
