@@ -28,3 +28,12 @@ float64 solve_time_s
 string trigger
 # "ok", or why the plan is kept (e.g. "replan failed: ...; keeping plan 3").
 string status
+# The mission flown before first_slot, across plans (every setpoint sent, as the model
+# evaluated it for the plan it came from): slots flown, secrecy bits delivered, propulsion
+# energy, their SEE, and the mean transmit powers (at most the average budgets).
+uint32 flown_slots
+float64 flown_secrecy_bits
+float64 flown_energy_j
+float64 flown_see_bits_per_joule
+float64 flown_mean_source_power_w
+float64 flown_mean_relay_power_w

@@ -13,6 +13,7 @@ use std::fmt;
 use nalgebra::Vector2;
 use serde::ser::{self, Impossible, Serialize};
 
+use relay_planner::engine::Ledger;
 use relay_planner::model::{Evaluation, Plan};
 use relay_planner::msgs::builtin_interfaces::{Duration, Time};
 use relay_planner::msgs::diagnostic_msgs::{DiagnosticArray, DiagnosticStatus, KeyValue};
@@ -695,6 +696,12 @@ fn relay_plan(slots: u32, frame: &str) -> RelayPlan {
         solve_time_s: 2.5,
         trigger: "eavesdroppers moved 212.4 m".into(),
         status: "ok".into(),
+        flown_slots: 7,
+        flown_secrecy_bits: 2.5e6,
+        flown_energy_j: 900.5,
+        flown_see_bits_per_joule: 2776.2,
+        flown_mean_source_power_w: 0.0125,
+        flown_mean_relay_power_w: 0.0075,
     }
 }
 impl Sample for SlotSetpoint {
@@ -921,7 +928,8 @@ fn known_bytes() {
     expected.extend_from_slice(b"map\0");
     assert_eq!(h, expected);
     // Recorded from rclpy's serialize_message on Jazzy (Fast-DDS):
-    // Header(frame_id="map") and the default relay_planner/msg/RelayPlan.
+    // Header(frame_id="map") and the default relay_planner/msg/RelayPlan (with zeros where
+    // Fast-DDS left its alignment padding uninitialised).
     assert_eq!(
         hex(&to_cdr(&Header::new(Time::ZERO, "map")).expect("encodes")),
         "000100000000000000000000040000006d617000"
@@ -930,7 +938,9 @@ fn known_bytes() {
         hex(&to_cdr(&RelayPlan::default()).expect("encodes")),
         "00010000000000000000000001000000000000000000000000000000000000000000000000000000\
          00000000000000000000000000000000000000000000000000000000000000000000000000000000\
-         000000000000000000000000000000000000000001000000000000000100000000"
+         00000000000000000000000000000000000000000100000000000000010000000000000000000000\
+         00000000000000000000000000000000000000000000000000000000000000000000000000000000\
+         00000000"
     );
     // An empty request is one byte; a bool is one byte, then the string aligns to 4.
     assert_eq!(to_cdr(&TriggerRequest::default()), Ok(vec![0, 1, 0, 0, 0]));
@@ -1318,6 +1328,14 @@ fn meta() -> PlanMeta<'static> {
         solve_time_s: 0.75,
         trigger: "service",
         status: "ok",
+        flown: Ledger {
+            slots: 4,
+            flown_s: 2.0,
+            secrecy_bits: 1.0e6,
+            propulsion_j: 200.0,
+            source_j: 0.02,
+            relay_j: 0.01,
+        },
     }
 }
 
@@ -1338,6 +1356,12 @@ fn plan_message_from_a_small_plan() {
     assert_eq!(msg.solve_time_s, 0.75);
     assert_eq!(msg.trigger, "service");
     assert_eq!(msg.status, "ok");
+    assert_eq!(msg.flown_slots, 4);
+    assert_eq!(msg.flown_secrecy_bits, 1.0e6);
+    assert_eq!(msg.flown_energy_j, 200.0);
+    assert_eq!(msg.flown_see_bits_per_joule, 5_000.0);
+    assert_eq!(msg.flown_mean_source_power_w, 0.01);
+    assert_eq!(msg.flown_mean_relay_power_w, 0.005);
     assert_eq!(msg.slots.len(), 3);
     for (i, sp) in msg.slots.iter().enumerate() {
         // Mission slot 5 + i starts at 100.5 + (4 + i) * 0.5 s.
@@ -1534,7 +1558,7 @@ const RCLPY_SLOT_SETPOINT: &str =
 
 /// `RelayPlan::sample()` as rclpy's `serialize_message` wrote it.
 const RCLPY_RELAY_PLAN: &str =
-    "000100006300000005000000040000006d617000030000006400000000000000a7432825000000000000f03f\
+    "000100006300000005000000040000006d61700003000000640000000000000097007c01000000000000f03f\
      01000000030000006500000000000000040000006d6170000300000001000000000000000000244000000000\
      000069c000000000000059400000000000003e40000000000000f03f00000000000000009a9999999999b93f\
      9a9999999999c9bf00000000000000007b14ae47e17a843f7b14ae47e17a943f000000000000e03f66000000\
@@ -1545,7 +1569,8 @@ const RCLPY_RELAY_PLAN: &str =
      0000f03f00000000000000009a9999999999b93f9a9999999999c9bf00000000000000007b14ae47e17a843f\
      7b14ae47e17a943f000000000000e03fcdcccccccc1cc840000000002a7595410000000080d2f14000000000\
      00002940110000000000000000000000000004401c000000656176657364726f7070657273206d6f76656420\
-     3231322e34206d00030000006f6b00";
+     3231322e34206d00030000006f6b0000070000000000000000000000d01243410000000000248c4066666666\
+     66b0a5409a9999999999893fb81e85eb51b87e3f";
 
 /// `PointStamped::sample()` as rclpy's `serialize_message` wrote it.
 const RCLPY_POINT_STAMPED: &str =

@@ -21,7 +21,7 @@ use nalgebra::Vector2;
 use super::error::{io, BagError};
 use super::reader::{open, Bag};
 use super::writer::{BagWriter, Qos, WriterOptions};
-use crate::engine::{self, Engine, EngineConfig, Input, Level, Output};
+use crate::engine::{self, Engine, EngineConfig, Input, Ledger, Level, Output};
 use crate::model::Scenario;
 use crate::msgs::geometry_msgs::{PointStamped, PoseArray};
 use crate::msgs::nav_msgs::Odometry;
@@ -116,6 +116,8 @@ pub struct ReplaySummary {
     pub skipped: BTreeMap<String, u64>,
     pub plans: Vec<PlanRecord>,
     pub inputs_rejected: u64,
+    /// The mission flown (every setpoint the replay sent, across plans).
+    pub flown: Ledger,
     pub written: u64,
     pub mission_complete: bool,
     /// Bag time covered, s (first input to last output).
@@ -160,6 +162,17 @@ impl fmt::Display for ReplaySummary {
             )?;
         }
         writeln!(f, "  rejected inputs: {}", self.inputs_rejected)?;
+        let l = &self.flown;
+        writeln!(
+            f,
+            "  flown: {} slots, {:.4e} secrecy bits, {:.1} J, SEE {:.3} kbit/J, mean powers {:.3} mW (source) {:.3} mW (relay)",
+            l.slots,
+            l.secrecy_bits,
+            l.propulsion_j,
+            l.see_bits_per_joule() / 1e3,
+            l.mean_source_power_w() * 1e3,
+            l.mean_relay_power_w() * 1e3
+        )?;
         writeln!(
             f,
             "  mission complete: {}; {} messages written to {}",
@@ -489,6 +502,7 @@ pub fn replay(opts: &ReplayOptions) -> Result<ReplaySummary, BagError> {
     d.advance_to(f64::INFINITY, MAX_TRAILING_TICKS)?;
     let mut summary = d.summary;
     summary.inputs_rejected = d.engine.diagnostics().inputs_rejected;
+    summary.flown = *d.engine.flown();
     summary.mission_complete = d.engine.is_complete();
     summary.bag_span_s = d.now - d.first_output_s.unwrap_or(d.now);
     if let (Some(path), Some(dump)) = (&opts.dump_json, &d.dump) {

@@ -85,6 +85,11 @@ pub fn dbm_to_w(dbm: f64) -> f64 {
     10f64.powf(dbm / 10.0) * 1e-3
 }
 
+/// W to dBm (the inverse of [`dbm_to_w`]).
+pub fn w_to_dbm(w: f64) -> f64 {
+    10.0 * (w * 1e3).log10()
+}
+
 /// dB to linear.
 pub fn db_to_linear(db: f64) -> f64 {
     10f64.powf(db / 10.0)

@@ -6,6 +6,7 @@
 //! at index `i`. Its setpoint carries the end state `q[i + 1]`, `v[i + 1]` and `a[i]`,
 //! stamped at the start of the slot, `mission_start + (n - 1) slot_s`.
 
+use crate::engine::Ledger;
 use crate::model::{Evaluation, Plan};
 
 use super::builtin_interfaces::Time;
@@ -42,6 +43,8 @@ pub struct PlanMeta<'a> {
     pub trigger: &'a str,
     /// `"ok"`, or why the plan is kept.
     pub status: &'a str,
+    /// The mission flown before the plan's first slot.
+    pub flown: Ledger,
 }
 
 /// Start of mission slot `slot` (1-based): `mission_start + (slot - 1) slot_s`, rounded to
@@ -106,6 +109,12 @@ pub fn plan_message(plan: &Plan, evaluation: &Evaluation, meta: &PlanMeta<'_>) -
         solve_time_s: meta.solve_time_s,
         trigger: meta.trigger.to_string(),
         status: meta.status.to_string(),
+        flown_slots: meta.flown.slots,
+        flown_secrecy_bits: meta.flown.secrecy_bits,
+        flown_energy_j: meta.flown.propulsion_j,
+        flown_see_bits_per_joule: meta.flown.see_bits_per_joule(),
+        flown_mean_source_power_w: meta.flown.mean_source_power_w(),
+        flown_mean_relay_power_w: meta.flown.mean_relay_power_w(),
     }
 }
 

@@ -69,6 +69,18 @@ pub struct RelayPlan {
     pub trigger: String,
     /// "ok", or why the plan is kept.
     pub status: String,
+    /// Slots flown before `first_slot` (every setpoint sent, across plans).
+    pub flown_slots: u32,
+    /// Secrecy bits the flown slots delivered, bit.
+    pub flown_secrecy_bits: f64,
+    /// Propulsion energy of the flown slots, J.
+    pub flown_energy_j: f64,
+    /// Secrecy energy efficiency of the flown slots, bit/J.
+    pub flown_see_bits_per_joule: f64,
+    /// Mean source power over the flown slots, W.
+    pub flown_mean_source_power_w: f64,
+    /// Mean relay power over the flown slots, W.
+    pub flown_mean_relay_power_w: f64,
 }
 
 ros_message!(

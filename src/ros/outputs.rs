@@ -62,6 +62,7 @@ pub fn messages(
         Output::Plan {
             plan,
             mission_start_s,
+            flown,
         } => {
             let meta = PlanMeta {
                 plan_id: plan.plan_id,
@@ -75,6 +76,7 @@ pub fn messages(
                 solve_time_s: plan.solve_time_s,
                 trigger: &plan.trigger,
                 status: &plan.status,
+                flown: *flown,
             };
             vec![
                 OutMessage::Plan(plan_message(&plan.plan, &plan.evaluation, &meta)),
@@ -126,6 +128,24 @@ pub fn messages(
                 kv("mission_complete", d.mission_complete.to_string()),
                 kv("current_plan_id", current_plan_id.to_string()),
             ];
+            let f = &d.flown;
+            values.extend([
+                kv("flown_slots", f.slots.to_string()),
+                kv("flown_secrecy_bits", format!("{:.1}", f.secrecy_bits)),
+                kv("flown_energy_j", format!("{:.3}", f.propulsion_j)),
+                kv(
+                    "flown_see_bits_per_joule",
+                    format!("{:.1}", f.see_bits_per_joule()),
+                ),
+                kv(
+                    "flown_mean_source_power_w",
+                    format!("{:.6e}", f.mean_source_power_w()),
+                ),
+                kv(
+                    "flown_mean_relay_power_w",
+                    format!("{:.6e}", f.mean_relay_power_w()),
+                ),
+            ]);
             if let Some(r) = &d.last_rejection {
                 values.push(kv("last_rejected_input", r.input.clone()));
                 values.push(kv("last_rejected_reason", r.reason.clone()));
