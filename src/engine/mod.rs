@@ -16,8 +16,13 @@
 //! - After the last slot the mission is complete and no setpoint is sent; the replan service
 //!   then starts a new mission of `horizon_s` from where the UAV is.
 
+mod ledger;
+
 use nalgebra::Vector2;
 
+pub use ledger::{remaining_average_w, Ledger};
+
+use crate::model::scenario::w_to_dbm;
 use crate::model::validate::validate_with;
 use crate::model::{evaluate, Evaluation, Plan, Scenario};
 use crate::planner::{plan_mission_warm, Design, Mission, PlanOutcome};
@@ -54,6 +59,19 @@ pub const NODE_PARAMETERS: [&str; 4] = [
     "frame_id",
     "replan_max_iterations",
 ];
+
+/// Parameters that fix the mission itself (its slots, its clock, where it starts): refused
+/// while a mission is planned or flying, taken for the next mission once it is complete.
+pub const MISSION_PARAMETERS: [&str; 3] = ["slot_s", "horizon_s", "start_xy_m"];
+
+/// Why a set of a [`MISSION_PARAMETERS`] member is refused while a mission flies.
+pub fn mission_parameter_refusal(name: &str) -> String {
+    format!(
+        "parameter '{name}' cannot change while a mission is planned or flying (it fixes the \
+         mission's slots); set it once the mission is complete, then call the replan service \
+         to start a new mission with it"
+    )
+}
 
 /// Largest coordinate accepted from an input, m (anything larger is a unit or frame error).
 pub const MAX_COORDINATE_M: f64 = 1.0e6;
@@ -101,16 +119,28 @@ pub struct SolveRequest {
     pub trigger: String,
 }
 
-/// Runs a request (blocking; deterministic).
+/// Runs a request (blocking; deterministic). A panic in the planner is caught and returned
+/// as an error, so the caller keeps flying the current plan.
 pub fn solve(req: &SolveRequest) -> Result<Box<PlanOutcome>, String> {
-    plan_mission_warm(
-        &req.scenario,
-        &req.mission,
-        Design::Proposed,
-        req.warm.as_ref(),
-    )
-    .map(Box::new)
-    .map_err(|e| e.to_string())
+    let run = || {
+        plan_mission_warm(
+            &req.scenario,
+            &req.mission,
+            Design::Proposed,
+            req.warm.as_ref(),
+        )
+    };
+    match std::panic::catch_unwind(std::panic::AssertUnwindSafe(run)) {
+        Ok(result) => result.map(Box::new).map_err(|e| e.to_string()),
+        Err(panic) => {
+            let what = panic
+                .downcast_ref::<&str>()
+                .map(|s| s.to_string())
+                .or_else(|| panic.downcast_ref::<String>().cloned())
+                .unwrap_or_else(|| "unknown cause".into());
+            Err(format!("the planner panicked ({what})"))
+        }
+    }
 }
 
 /// A plan being flown: slots `first_slot..first_slot + plan.slots()` of the mission.
@@ -163,6 +193,8 @@ pub struct Diagnostics {
     pub last_rejection: Option<Rejection>,
     pub plans_published: u32,
     pub mission_complete: bool,
+    /// The mission flown so far.
+    pub flown: Ledger,
 }
 
 /// An input the engine refused.
@@ -179,10 +211,11 @@ pub struct Rejection {
 /// What the engine asks the door to do.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Output {
-    /// Publish this plan (with the mission start, s).
+    /// Publish this plan (with the mission start, s, and the mission flown before it).
     Plan {
         plan: Box<ActivePlan>,
         mission_start_s: f64,
+        flown: Ledger,
     },
     /// Publish this setpoint.
     Setpoint(Setpoint),
@@ -207,7 +240,8 @@ pub struct Engine {
     current: Option<ActivePlan>,
     staged: Option<ActivePlan>,
     in_flight: Option<Box<SolveRequest>>,
-    pending_trigger: Option<String>,
+    /// Why the next replan is wanted: the newest reason, and how many came before it.
+    pending_trigger: Option<(String, u32)>,
     last_request_s: f64,
     last_setpoint_slot: u32,
     odometry: Option<(Vector2<f64>, Vector2<f64>)>,
@@ -220,6 +254,8 @@ pub struct Engine {
     /// Slots between a replan request and the slot its plan starts at: enough for the
     /// solve to finish in time (grown after a late plan, from the last solve time).
     lead_slots: u32,
+    /// What the setpoints sent so far used and delivered.
+    flown: Ledger,
 }
 
 impl Engine {
@@ -246,7 +282,13 @@ impl Engine {
             },
             final_velocity: None,
             lead_slots: 1,
+            flown: Ledger::default(),
         }
+    }
+
+    /// The mission flown so far (every setpoint sent, across plans).
+    pub fn flown(&self) -> &Ledger {
+        &self.flown
     }
 
     /// The plan being flown.
@@ -321,12 +363,7 @@ impl Engine {
                 }
             }
             Input::ParameterSet { name, scenario } => {
-                let changed = *scenario != self.wanted;
-                self.config = EngineConfig::from_scenario(&scenario);
-                self.wanted = *scenario;
-                if changed && !NODE_PARAMETERS.contains(&name.as_str()) && name != "use_sim_time" {
-                    self.want_replan(format!("parameter {name}"));
-                }
+                self.parameter_set(now_s, &name, &scenario, &mut out)
             }
             Input::ReplanRequested => {
                 if self.complete {
@@ -347,6 +384,34 @@ impl Engine {
         out
     }
 
+    /// A parameter set: only that parameter changes (positions from the topics stay).
+    fn parameter_set(&mut self, now_s: f64, name: &str, from: &Scenario, out: &mut Vec<Output>) {
+        let Some(value) = crate::params::get_parameter(from, name) else {
+            return;
+        };
+        if MISSION_PARAMETERS.contains(&name) && !self.complete {
+            self.reject(
+                now_s,
+                &format!("parameter {name}"),
+                mission_parameter_refusal(name),
+                out,
+            );
+            return;
+        }
+        let mut s = self.wanted.clone();
+        let checked = crate::params::set_parameter(&mut s, name, &value);
+        if let Err(e) = checked {
+            self.reject(now_s, &format!("parameter {name}"), e.to_string(), out);
+            return;
+        }
+        let changed = s != self.wanted;
+        self.config = EngineConfig::from_scenario(&s);
+        self.wanted = s;
+        if changed && !NODE_PARAMETERS.contains(&name) {
+            self.want_replan(format!("parameter {name}"));
+        }
+    }
+
     /// Counts and logs a refused input, and reports it on diagnostics at once.
     fn reject(&mut self, now_s: f64, input: &str, reason: String, out: &mut Vec<Output>) {
         self.diag.inputs_rejected += 1;
@@ -363,10 +428,9 @@ impl Engine {
     }
 
     fn want_replan(&mut self, trigger: String) {
-        self.pending_trigger = Some(match self.pending_trigger.take() {
-            Some(t) if t != trigger => format!("{t}; {trigger}"),
-            _ => trigger,
-        });
+        // The newest reason and a count, so the text stays short however many coalesce.
+        let earlier = self.pending_trigger.take().map_or(0, |(_, n)| n + 1);
+        self.pending_trigger = Some((trigger, earlier));
     }
 
     fn position_input(
@@ -389,10 +453,12 @@ impl Engine {
             return;
         }
         // Compare with what the plan in force (or in flight) was made for.
+        // The newest plan: in flight, waiting for its slot, or flying.
         let basis = self
             .in_flight
             .as_ref()
             .map(|r| &r.scenario)
+            .or(self.staged.as_ref().map(|c| &c.scenario))
             .or(self.current.as_ref().map(|c| &c.scenario))
             .unwrap_or(&self.wanted);
         let old: Vec<Vector2<f64>> = match what {
@@ -504,6 +570,15 @@ impl Engine {
         s.horizon_s = remaining as f64 * s.slot_s;
         s.start_xy_m = q;
         s.max_iterations = s.max_iterations.min(s.replan_max_iterations);
+        // The remaining slots get what the mission's budgets leave after the flown slots and
+        // those the current plan still flies before the new one starts.
+        let (source_j, relay_j) = self.committed_energy_j(k);
+        let dt = s.slot_s;
+        let n = self.mission_slots;
+        let source_w = remaining_average_w(s.source_power_avg_w(), n, source_j, remaining, dt);
+        let relay_w = remaining_average_w(s.relay_power_avg_w(), n, relay_j, remaining, dt);
+        s.source_power_avg_dbm = w_to_dbm(source_w);
+        s.relay_power_avg_dbm = w_to_dbm(relay_w);
         let mission = Mission {
             slots: remaining as usize,
             start_xy_m: q,
@@ -517,7 +592,11 @@ impl Engine {
         } else {
             None
         };
-        let trigger = self.pending_trigger.take().unwrap_or_default();
+        let trigger = match self.pending_trigger.take() {
+            Some((t, 0)) => t,
+            Some((t, n)) => format!("{t} (and {n} earlier)"),
+            None => String::new(),
+        };
         let req = self.request(now_s, s, mission, warm, k + 1, trigger);
         out.push(Output::Log(
             Level::Info,
@@ -529,6 +608,23 @@ impl Engine {
             ),
         ));
         out.push(Output::SolveRequested(req));
+    }
+
+    /// Source and relay energy, J, of the flown slots and of the current plan's slots up to
+    /// mission slot `k`.
+    fn committed_energy_j(&self, k: u32) -> (f64, f64) {
+        let (mut source_j, mut relay_j) = (self.flown.source_j, self.flown.relay_j);
+        if let Some(cur) = &self.current {
+            let dt = cur.scenario.slot_s;
+            for slot in self.last_setpoint_slot + 1..=k {
+                let Some(i) = slot.checked_sub(cur.first_slot).map(|i| i as usize) else {
+                    continue;
+                };
+                source_j += cur.plan.source_power_w.get(i).copied().unwrap_or(0.0) * dt;
+                relay_j += cur.plan.relay_power_w.get(i).copied().unwrap_or(0.0) * dt;
+            }
+        }
+        (source_j, relay_j)
     }
 
     /// The current plan's slots after mission slot `k`, as a plan of its own.
@@ -578,6 +674,9 @@ impl Engine {
         self.diag.mission_complete = false;
         self.last_setpoint_slot = 0;
         self.final_velocity = None;
+        self.flown = Ledger::default();
+        self.diag.flown = self.flown;
+        self.pending_trigger = None;
         let mission = Mission::from_scenario(&s);
         let req = self.request(now_s, s, mission, None, 1, "service: new mission".into());
         out.push(Output::SolveRequested(req));
@@ -680,6 +779,7 @@ impl Engine {
         out.push(Output::Plan {
             plan: Box::new(active.clone()),
             mission_start_s: self.mission_start_s.unwrap_or(0.0),
+            flown: self.flown,
         });
         self.current = Some(active);
         out.push(Output::Diagnostics(self.diag.clone()));
@@ -719,7 +819,25 @@ impl Engine {
         }
         self.last_setpoint_slot = k;
         if let Some(sp) = self.setpoint(k) {
+            self.record_flown(&sp);
             out.push(Output::Setpoint(sp));
+        }
+    }
+
+    /// Adds the slot of a sent setpoint to the ledger, as the model evaluated it for the
+    /// plan it came from.
+    fn record_flown(&mut self, sp: &Setpoint) {
+        let Some(cur) = self.current.as_ref() else {
+            return;
+        };
+        let Some(i) = sp.slot.checked_sub(cur.first_slot) else {
+            return;
+        };
+        if let Some(figures) = cur.evaluation.slots.get(i as usize) {
+            let dt = cur.scenario.slot_s;
+            self.flown
+                .record(figures, sp.source_power_w, sp.relay_power_w, dt);
+            self.diag.flown = self.flown;
         }
     }
 

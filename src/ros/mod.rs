@@ -222,9 +222,11 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
                 what: format!("parameter service {what}"),
                 detail,
             })?;
+    let mission_active = Arc::new(std::sync::atomic::AtomicBool::new(true));
     let store = parameters::Store {
         scenario: Arc::clone(&shared),
         use_sim_time,
+        mission_active: Arc::clone(&mission_active),
     };
     let parameter_task = tokio::spawn(parameter_services.serve(store, param_tx));
 
@@ -478,6 +480,7 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
             },
         };
         pending = engine.handle(now_s(sim_now), input);
+        mission_active.store(!engine.is_complete(), std::sync::atomic::Ordering::SeqCst);
     }
     log(&node, Level::Info, "shutting down");
     node.stop_spinner();

@@ -6,6 +6,7 @@
 //! with the reason and changes nothing; a valid one is stored, sent to the engine and
 //! announced on `/parameter_events`.
 
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
 
 use futures::StreamExt;
@@ -25,6 +26,7 @@ use ros2_client::{
 };
 use tokio::sync::mpsc::UnboundedSender;
 
+use crate::engine::{mission_parameter_refusal, MISSION_PARAMETERS};
 use crate::model::Scenario;
 use crate::params::{self, Bounds, ParamValue};
 
@@ -49,6 +51,9 @@ mod kind {
 pub struct Store {
     pub scenario: Arc<Mutex<Scenario>>,
     pub use_sim_time: bool,
+    /// Whether a mission is planned or flying (the node keeps it current): then the
+    /// [`MISSION_PARAMETERS`] are refused.
+    pub mission_active: Arc<AtomicBool>,
 }
 
 impl Store {
@@ -81,7 +86,11 @@ impl Store {
     /// first refusal.
     pub fn try_set(&self, changes: &[(String, RosValue)]) -> Result<Scenario, String> {
         let mut s = self.snapshot();
+        let active = self.mission_active.load(Ordering::SeqCst);
         for (name, value) in changes {
+            if active && MISSION_PARAMETERS.contains(&name.as_str()) {
+                return Err(mission_parameter_refusal(name));
+            }
             set_one(&mut s, name, value)?;
         }
         Ok(s)
@@ -188,6 +197,9 @@ pub fn descriptor(store: &Store, name: &str) -> raw::ParameterDescriptor {
         d.read_only = true;
         return d;
     }
+    if MISSION_PARAMETERS.contains(&name) {
+        d.additional_constraints = "fixed while a mission flies; ".into();
+    }
     if let Some(info) = params::PARAMETERS.iter().find(|p| p.name == name) {
         d.description = if info.unit.is_empty() {
             info.description.to_string()
@@ -218,7 +230,7 @@ pub fn descriptor(store: &Store, name: &str) -> raw::ParameterDescriptor {
         Bounds::Finite => "finite".to_string(),
     };
     constraints.push_str("; every set is validated with the whole scenario");
-    d.additional_constraints = constraints;
+    d.additional_constraints.push_str(&constraints);
     d
 }
 
@@ -418,6 +430,7 @@ mod tests {
         Store {
             scenario: Arc::new(Mutex::new(Scenario::paper())),
             use_sim_time: false,
+            mission_active: Arc::new(AtomicBool::new(false)),
         }
     }
 
@@ -471,6 +484,18 @@ mod tests {
             .try_set(&[("c2".into(), RosValue::String("x".into()))])
             .unwrap_err();
         assert!(wrong.contains("c2"), "{wrong}");
+        // While a mission flies, what fixes it is refused; the rest is not.
+        st.mission_active.store(true, Ordering::SeqCst);
+        let slot = st
+            .try_set(&[("slot_s".into(), RosValue::Double(0.5))])
+            .unwrap_err();
+        assert!(
+            slot.contains("slot_s") && slot.contains("mission"),
+            "{slot}"
+        );
+        assert!(st
+            .try_set(&[("c2".into(), RosValue::Double(2300.0))])
+            .is_ok());
     }
 
     #[test]
