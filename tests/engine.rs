@@ -350,3 +350,274 @@ fn a_speed_limit_lowered_in_flight_binds_on_the_replanned_slots() {
         assert!(speed <= v_max * (1.0 + 1e-6), "{speed} > {v_max}");
     }
 }
+
+/// Flies a whole mission with an eavesdropper walking 5 m/s (a replan every other slot) and
+/// returns every setpoint sent and the engine.
+fn fly_with_a_walking_eavesdropper(s: Scenario) -> (Vec<relay_planner::engine::Setpoint>, Engine) {
+    let mut e = Engine::new(
+        s.clone(),
+        EngineConfig {
+            replan_threshold_m: 5.0,
+            min_replan_interval_s: 0.0,
+        },
+    );
+    let mut sent: Vec<_> = setpoints(&start(&mut e)).into_iter().cloned().collect();
+    let slots = s.slots();
+    for k in 1..=slots {
+        let t = k as f64;
+        let eve = Vector2::new(100.0 + 5.0 * t, -200.0 + 5.0 * t);
+        let out = drive(&mut e, t - 0.5, Input::Eavesdroppers(vec![eve]));
+        sent.extend(setpoints(&out).into_iter().cloned());
+        let out = drive(&mut e, t, Input::Tick);
+        sent.extend(setpoints(&out).into_iter().cloned());
+    }
+    drive(&mut e, slots as f64 + 1.0, Input::Tick);
+    (sent, e)
+}
+
+#[test]
+fn flown_averages_keep_the_budgets_over_many_replans() {
+    let s = short();
+    let (sent, e) = fly_with_a_walking_eavesdropper(s.clone());
+    assert!(e.is_complete());
+    let n = s.slots();
+    assert_eq!(sent.len(), n, "one setpoint per slot");
+    let plans_flown: std::collections::BTreeSet<u32> = sent.iter().map(|p| p.plan_id).collect();
+    assert!(plans_flown.len() >= 5, "replanned: {plans_flown:?}");
+    // From the setpoints alone: the mission's averages are within its budgets.
+    let mean =
+        |f: fn(&relay_planner::engine::Setpoint) -> f64| sent.iter().map(f).sum::<f64>() / n as f64;
+    let source = mean(|p| p.source_power_w);
+    let relay = mean(|p| p.relay_power_w);
+    assert!(
+        source <= s.source_power_avg_w() * (1.0 + 1e-6),
+        "source {source} W"
+    );
+    assert!(
+        relay <= s.relay_power_avg_w() * (1.0 + 1e-6),
+        "relay {relay} W"
+    );
+    // The ledger is the sum of what was sent, and the mission ends where it was asked to.
+    let flown = e.flown();
+    assert_eq!(flown.slots as usize, n);
+    assert!((flown.mean_source_power_w() - source).abs() <= 1e-12 * source.max(1.0));
+    assert!((flown.mean_relay_power_w() - relay).abs() <= 1e-12 * relay.max(1.0));
+    assert!(flown.secrecy_bits > 0.0 && flown.see_bits_per_joule() > 0.0);
+    let last = sent.last().expect("setpoints");
+    assert!(
+        (last.position_m - s.final_xy_m).norm() < 1e-6,
+        "{:?}",
+        last.position_m
+    );
+    for p in &sent {
+        assert!(p.velocity_mps.norm() <= s.v_max_mps * (1.0 + 1e-9));
+        assert!(p.acceleration_mps2.norm() <= s.a_max_mps2 * (1.0 + 1e-9));
+    }
+}
+
+#[test]
+fn the_ledger_travels_with_every_plan_and_a_new_mission_clears_it() {
+    let s = short();
+    let mut e = Engine::new(
+        s.clone(),
+        EngineConfig {
+            replan_threshold_m: 5.0,
+            min_replan_interval_s: 0.0,
+        },
+    );
+    start(&mut e);
+    drive(&mut e, 1.0, Input::Tick);
+    drive(&mut e, 2.0, Input::Tick);
+    let out = drive(&mut e, 2.5, Input::ReplanRequested);
+    let mut out = out;
+    out.extend(drive(&mut e, 3.0, Input::Tick));
+    let flown_at_plan = out.iter().find_map(|o| match o {
+        Output::Plan { plan, flown, .. } => Some((plan.first_slot, *flown)),
+        _ => None,
+    });
+    let (first_slot, flown) = flown_at_plan.expect("a replan took over");
+    assert_eq!(
+        flown.slots,
+        first_slot - 1,
+        "the plan carries the slots flown before it"
+    );
+    for k in 4..=s.slots() as u32 + 1 {
+        drive(&mut e, k as f64, Input::Tick);
+    }
+    assert!(e.is_complete());
+    drive(&mut e, 100.0, Input::ReplanRequested);
+    assert_eq!(
+        e.flown().slots,
+        1,
+        "a new mission starts its own ledger at its slot 1"
+    );
+}
+
+fn requests(out: &[Output]) -> Vec<&relay_planner::engine::SolveRequest> {
+    out.iter()
+        .filter_map(|o| match o {
+            Output::SolveRequested(r) => Some(r.as_ref()),
+            _ => None,
+        })
+        .collect()
+}
+
+fn replanning() -> EngineConfig {
+    EngineConfig {
+        replan_threshold_m: 10.0,
+        min_replan_interval_s: 0.0,
+    }
+}
+
+#[test]
+fn a_parameter_set_keeps_the_live_positions() {
+    let file = short();
+    let mut e = Engine::new(file.clone(), replanning());
+    start(&mut e);
+    let live = Vector2::new(100.0, 150.0);
+    drive(&mut e, 1.5, Input::Eavesdroppers(vec![live]));
+    drive(&mut e, 2.0, Input::Tick);
+    // The door sends the parameter copy of the scenario: the file's eavesdropper, new c2.
+    let mut copy = file.clone();
+    copy.c2 = 2300.0;
+    let out = drive(
+        &mut e,
+        2.5,
+        Input::ParameterSet {
+            name: "c2".into(),
+            scenario: Box::new(copy),
+        },
+    );
+    let reqs = requests(&out);
+    assert_eq!(reqs.len(), 1, "{out:?}");
+    assert_eq!(reqs[0].scenario.c2, 2300.0);
+    assert_eq!(
+        reqs[0].scenario.eavesdroppers_xy_m,
+        vec![live],
+        "the live position is kept"
+    );
+    assert_eq!(e.scenario().eavesdroppers_xy_m, vec![live]);
+    drive(&mut e, 3.0, Input::Tick);
+    // The tracker repeating the live position asks for nothing.
+    let out = drive(&mut e, 3.5, Input::Eavesdroppers(vec![live]));
+    assert!(requests(&out).is_empty(), "{out:?}");
+}
+
+#[test]
+fn mission_parameters_are_refused_in_flight_and_taken_for_the_next_mission() {
+    let mut e = Engine::new(short(), replanning());
+    start(&mut e);
+    let mut copy = short();
+    copy.horizon_s = 20.0;
+    let set = |s: &Scenario| Input::ParameterSet {
+        name: "horizon_s".into(),
+        scenario: Box::new(s.clone()),
+    };
+    let out = drive(&mut e, 1.5, set(&copy));
+    assert!(requests(&out).is_empty());
+    assert_eq!(e.diagnostics().inputs_rejected, 1);
+    let why = &e
+        .diagnostics()
+        .last_rejection
+        .as_ref()
+        .expect("rejected")
+        .reason;
+    assert!(
+        why.contains("horizon_s") && why.contains("mission"),
+        "{why}"
+    );
+    assert_eq!(e.scenario().horizon_s, 40.0);
+    for k in 2..=41 {
+        drive(&mut e, k as f64, Input::Tick);
+    }
+    assert!(e.is_complete());
+    let out = drive(&mut e, 42.0, set(&copy));
+    assert!(
+        requests(&out).is_empty(),
+        "no replan of a completed mission"
+    );
+    let out = drive(&mut e, 43.0, Input::ReplanRequested);
+    let p = plans(&out);
+    assert_eq!(p.len(), 1);
+    assert_eq!(
+        p[0].plan.slots(),
+        20,
+        "the next mission has the new horizon"
+    );
+    // The set made after the last mission does not fire again in the new one.
+    let out = drive(&mut e, 49.0, Input::Tick);
+    assert!(requests(&out).is_empty(), "{out:?}");
+}
+
+#[test]
+fn coalesced_triggers_keep_the_newest_reason_and_a_count() {
+    let mut e = Engine::new(short(), replanning());
+    start(&mut e);
+    let out = e.handle(1.2, Input::Eavesdroppers(vec![Vector2::new(100.0, 0.0)]));
+    let first = requests(&out)[0].clone();
+    // A tracker at 10 Hz moving it while the solve runs.
+    for i in 0..200 {
+        let p = Vector2::new(100.0, 20.0 * f64::from(i % 2 + 1) + 100.0);
+        e.handle(1.2 + 0.001 * f64::from(i), Input::Eavesdroppers(vec![p]));
+    }
+    let out = e.handle(
+        1.5,
+        Input::SolveFinished {
+            id: first.id,
+            result: Err("no".into()),
+            solve_time_s: 0.1,
+        },
+    );
+    let next = requests(&out);
+    assert_eq!(next.len(), 1);
+    assert!(
+        next[0].trigger.starts_with("eavesdroppers moved"),
+        "{}",
+        next[0].trigger
+    );
+    assert!(next[0].trigger.ends_with("earlier)"), "{}", next[0].trigger);
+    assert!(next[0].trigger.len() < 80, "{}", next[0].trigger);
+}
+
+#[test]
+fn a_position_repeated_while_a_plan_waits_for_its_slot_asks_for_nothing() {
+    let mut e = Engine::new(short(), replanning());
+    start(&mut e);
+    let moved = Vector2::new(100.0, 100.0);
+    // Solved at once, the plan waits for the next slot boundary.
+    let out = drive(&mut e, 1.5, Input::Eavesdroppers(vec![moved]));
+    assert_eq!(requests(&out).len(), 1);
+    assert!(plans(&out).is_empty(), "staged, not yet flying");
+    let out = drive(&mut e, 1.6, Input::Eavesdroppers(vec![moved]));
+    assert!(requests(&out).is_empty(), "{out:?}");
+}
+
+#[test]
+fn a_panic_in_the_planner_is_an_error_and_the_plan_keeps_flying() {
+    let mut e = Engine::new(short(), replanning());
+    start(&mut e);
+    let out = e.handle(1.5, Input::ReplanRequested);
+    let mut req = requests(&out)[0].clone();
+    // Slots beyond any allocation: the planner panics (capacity overflow).
+    req.mission.slots = usize::MAX / 4;
+    req.warm = None;
+    let result = relay_planner::engine::solve(&req);
+    let err = result.as_ref().err().cloned().unwrap_or_default();
+    assert!(err.contains("panicked"), "{err}");
+    let before = e.current().cloned();
+    let out = e.handle(
+        1.6,
+        Input::SolveFinished {
+            id: req.id,
+            result,
+            solve_time_s: 0.1,
+        },
+    );
+    assert!(out
+        .iter()
+        .any(|o| matches!(o, Output::Log(_, m) if m.contains("panicked"))));
+    assert!(e.diagnostics().solver_status.contains("panicked"));
+    assert_eq!(e.current().cloned(), before);
+    let out = drive(&mut e, 2.0, Input::Tick);
+    assert_eq!(setpoints(&out).len(), 1, "the current plan keeps flying");
+}

@@ -6,6 +6,7 @@ CLI makes. Run with the environment of scripts/setup_ros_venv.sh:
     source build/ros/env.sh && python -m pytest tests/ros -v
 """
 
+import math
 import signal
 import time
 
@@ -215,3 +216,57 @@ def test_clock_is_read_only_with_sim_time_and_has_one_type(ros):
     finally:
         wall.stop()
         sim.stop()
+
+
+def test_a_whole_mission_with_a_walking_eavesdropper_keeps_its_promises(ros):
+    """From the setpoints alone: one per slot, the average powers within the budgets over
+    many replans, the limits, and the final point. 40 slots of 1 s."""
+    from geometry_msgs.msg import Pose, PoseArray
+    from relay_planner.msg import SlotSetpoint
+
+    node = Node_(
+        horizon=40.0,
+        iterations=10,
+        extra=["-r", "__ns:=/walk", "-p", "replan_threshold_m:=5.0", "-p", "replan_max_iterations:=3"],
+    )
+    try:
+        setpoints, plans = [], []
+        ros.create_subscription(SlotSetpoint, "/walk/relay/setpoint", setpoints.append, VOLATILE)
+        ros.create_subscription(RelayPlan, "/walk/relay/plan", plans.append, LATCHED)
+        pub = ros.create_publisher(PoseArray, "/walk/relay/eavesdroppers", 10)
+        assert spin_until(ros, lambda: plans and pub.get_subscription_count() > 0, 60), node.text()
+        t0 = time.time()
+        while time.time() - t0 < 50.0 and not (setpoints and setpoints[-1].slot == 40):
+            t = time.time() - t0
+            pose = Pose()
+            pose.position.x, pose.position.y = 200.0 + 5.0 * t, -200.0 + 5.0 * t
+            pub.publish(PoseArray(poses=[pose]))
+            spin_until(ros, lambda: False, 0.25)
+        slots = [s.slot for s in setpoints]
+        first = slots[0]
+        assert slots == list(range(first, 41)), slots
+        assert first <= 2, "the subscription matched late"
+        assert len({s.plan_id for s in setpoints}) >= 3, "replanned while flying"
+        flown = [s for s in setpoints]
+        n = 40
+        # Slots before the first received (at most one) flew the start-up plan.
+        early = [s for s in newest_first(plans)[-1].slots if s.slot < first]
+        source = (sum(s.source_power_w for s in flown) + sum(s.source_power_w for s in early)) / n
+        relay = (sum(s.relay_power_w for s in flown) + sum(s.relay_power_w for s in early)) / n
+        assert source <= 0.01 * (1 + 1e-6), f"source averaged {source * 1e3:.3f} mW"
+        assert relay <= 0.01 * (1 + 1e-6), f"relay averaged {relay * 1e3:.3f} mW"
+        for s in flown:
+            assert math.hypot(s.velocity.x, s.velocity.y) <= 40.0 * (1 + 1e-6)
+            assert math.hypot(s.acceleration.x, s.acceleration.y) <= 5.0 * (1 + 1e-6)
+        last = setpoints[-1]
+        assert math.hypot(last.position.x - 600.0, last.position.y + 200.0) < 1e-3
+        newest = max(plans, key=lambda p: p.plan_id)
+        assert newest.flown_slots == newest.first_slot - 1
+        assert newest.flown_mean_source_power_w <= 0.01 * (1 + 1e-6)
+        print(f"\nflown: {len(set(s.plan_id for s in setpoints))} plans, source {source * 1e3:.3f} mW, relay {relay * 1e3:.3f} mW")
+    finally:
+        node.stop()
+
+
+def newest_first(plans):
+    return sorted(plans, key=lambda p: -p.plan_id)
