@@ -621,3 +621,25 @@ fn a_panic_in_the_planner_is_an_error_and_the_plan_keeps_flying() {
     let out = drive(&mut e, 2.0, Input::Tick);
     assert_eq!(setpoints(&out).len(), 1, "the current plan keeps flying");
 }
+
+#[test]
+fn a_long_expected_solve_shortens_the_lead_instead_of_skipping_the_replan() {
+    let mut e = Engine::new(short(), replanning());
+    let out = e.start(0.0);
+    let req = requests(&out)[0].clone();
+    let result = relay_planner::engine::solve(&req);
+    // A start-up solve that took 1000 s: the lead for replans would pass the mission's end.
+    e.handle(
+        0.0,
+        Input::SolveFinished {
+            id: req.id,
+            result,
+            solve_time_s: 1000.0,
+        },
+    );
+    drive(&mut e, 1.0, Input::Tick);
+    let out = e.handle(5.5, Input::ReplanRequested);
+    let reqs = requests(&out);
+    assert_eq!(reqs.len(), 1, "{out:?}");
+    assert!(reqs[0].first_slot <= 40 && reqs[0].mission.slots >= 2);
+}

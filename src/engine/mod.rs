@@ -321,6 +321,12 @@ impl Engine {
         self.complete
     }
 
+    /// Whether a replan is wanted and not yet requested (queued behind a solve in flight, a
+    /// plan waiting for its slot, or the minimum interval).
+    pub fn replan_wanted(&self) -> bool {
+        self.pending_trigger.is_some()
+    }
+
     /// Health figures.
     pub fn diagnostics(&self) -> &Diagnostics {
         &self.diag
@@ -542,8 +548,11 @@ impl Engine {
             return;
         };
         // Replan from the end of slot k = current + lead - 1 over the remaining ones: the new
-        // plan starts at slot k + 1, after the solve is expected to end.
-        let k = cur_slot + self.lead_slots - 1;
+        // plan starts at slot k + 1, after the solve is expected to end. A lead longer than
+        // what remains is shortened (the plan may then arrive late and be retried), rather
+        // than no replan at all.
+        let most = self.mission_slots.saturating_sub(cur_slot + 1).max(1);
+        let k = cur_slot + self.lead_slots.min(most) - 1;
         let remaining = self.mission_slots.saturating_sub(k);
         if remaining < 2 {
             self.pending_trigger = None;

@@ -421,6 +421,7 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
     let mut eve_stream = Box::pin(sub_eve.async_stream());
     let mut odo_stream = Box::pin(sub_odo.async_stream());
     let mut req_stream = Box::pin(server.receive_request_stream());
+    let mut replan_reply = None;
     let mut tick = tokio::time::interval(Duration::from_millis(10));
     tick.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Skip);
     let mut diagnostics_tick = tokio::time::interval(DIAGNOSTICS_PERIOD);
@@ -469,11 +470,8 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
             },
             Some(r) = req_stream.next() => match r {
                 Ok((id, _)) => {
-                    let busy = engine.diagnostics().solver_status.clone();
-                    let message = if engine.is_complete() { "starting a new mission".to_string() } else { format!("replan requested (solver: {busy})") };
-                    if let Err(e) = server.async_send_response(id, TriggerResponse { success: true, message }).await {
-                        log(&node, Level::Warn, &format!("replan service response: {e:?}"));
-                    }
+                    // Answered once the engine has said what it does with the request.
+                    replan_reply = Some(id);
                     Input::ReplanRequested
                 }
                 Err(e) => { log(&node, Level::Warn, &format!("replan service: {e:?}")); continue }
@@ -481,6 +479,16 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
         };
         pending = engine.handle(now_s(sim_now), input);
         mission_active.store(!engine.is_complete(), std::sync::atomic::Ordering::SeqCst);
+        if let Some(id) = replan_reply.take() {
+            let response = replan_response(&engine, &pending);
+            if let Err(e) = server.async_send_response(id, response).await {
+                log(
+                    &node,
+                    Level::Warn,
+                    &format!("replan service response: {e:?}"),
+                );
+            }
+        }
     }
     log(&node, Level::Info, "shutting down");
     node.stop_spinner();
@@ -491,6 +499,42 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
     drop(parameter_task.await);
     drop(spinner_task.await);
     Ok(())
+}
+
+/// The replan service's answer: success when a solve was requested or is queued, otherwise
+/// the reason the engine logged.
+fn replan_response(engine: &Engine, outputs: &[Output]) -> TriggerResponse {
+    let requested = outputs.iter().find_map(|o| match o {
+        Output::SolveRequested(r) => Some(r.trigger.clone()),
+        _ => None,
+    });
+    if let Some(trigger) = requested {
+        return TriggerResponse {
+            success: true,
+            message: format!("solving ({trigger})"),
+        };
+    }
+    if engine.replan_wanted() {
+        return TriggerResponse {
+            success: true,
+            message: format!(
+                "replan queued behind the running solve or the minimum interval (solver: {})",
+                engine.diagnostics().solver_status
+            ),
+        };
+    }
+    let reason = outputs
+        .iter()
+        .rev()
+        .find_map(|o| match o {
+            Output::Log(_, m) => Some(m.clone()),
+            _ => None,
+        })
+        .unwrap_or_else(|| "nothing to replan".into());
+    TriggerResponse {
+        success: false,
+        message: reason,
+    }
 }
 
 fn publish(
