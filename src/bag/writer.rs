@@ -14,7 +14,7 @@ use rusqlite::Connection;
 
 use super::error::{io, BagError};
 use super::metadata::{self, BagInfo, FileInfo, StartingTime, TopicMetadata, TopicWithCount};
-use crate::msgs::{full_definition, RosMessage};
+use crate::msgs::{full_definition, type_hash, RosMessage};
 
 /// Storage plugin of a bag.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -250,15 +250,16 @@ impl BagWriter {
                     path: self.file.clone(),
                     source,
                 };
+                let hash = type_hash::rihs01(type_name).unwrap_or_default();
                 db.execute(
-                    "INSERT INTO topics VALUES (?1, ?2, ?3, 'cdr', ?4, '')",
-                    rusqlite::params![id, name, type_name, qos_yaml],
+                    "INSERT INTO topics VALUES (?1, ?2, ?3, 'cdr', ?4, ?5)",
+                    rusqlite::params![id, name, type_name, qos_yaml, hash],
                 )
                 .map_err(sql)?;
                 db.execute(
                     "INSERT INTO message_definitions (topic_type, encoding, \
-                     encoded_message_definition, type_description_hash) VALUES (?1, 'ros2msg', ?2, '')",
-                    rusqlite::params![type_name, definition],
+                     encoded_message_definition, type_description_hash) VALUES (?1, 'ros2msg', ?2, ?3)",
+                    rusqlite::params![type_name, definition, hash],
                 )
                 .map_err(sql)?;
                 id
@@ -373,7 +374,8 @@ impl BagWriter {
                             type_name: t.type_name.clone(),
                             serialization_format: "cdr".into(),
                             offered_qos_profiles: metadata::qos_value(&t.qos),
-                            type_description_hash: String::new(),
+                            type_description_hash: type_hash::rihs01(&t.type_name)
+                                .unwrap_or_default(),
                         },
                         message_count: t.count,
                     })

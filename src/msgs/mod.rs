@@ -38,6 +38,7 @@ pub mod rosgraph_msgs;
 pub mod sensor_msgs;
 pub mod std_msgs;
 pub mod std_srvs;
+pub mod type_hash;
 pub mod visualization_msgs;
 
 use serde::de::DeserializeOwned;

@@ -181,6 +181,21 @@ def test_rosbags_bag_replays(tmp_path, name, storage, compression):
     assert qos["/relay/setpoint"]["durability"] == "volatile"
     assert meta["files"][0]["path"] == meta["relative_file_paths"][0]
     assert (out / meta["relative_file_paths"][0]).exists()
+    # Each topic carries its type's RIHS01 hash, as Jazzy's rosidl computed it.
+    for t in meta["topics_with_message_count"]:
+        tm = t["topic_metadata"]
+        assert tm["type_description_hash"] == jazzy_type_hash(tm["type"]), tm["name"]
+
+
+def jazzy_type_hash(type_name):
+    """The hash rosidl_generator_type_description wrote for a type: from the installed
+    share/<pkg>/msg/<Type>.json (the wheels, or this package's interfaces)."""
+    pkg, kind, name = type_name.split("/")
+    for prefix in os.environ.get("AMENT_PREFIX_PATH", "").split(os.pathsep):
+        f = Path(prefix) / "share" / pkg / kind / f"{name}.json"
+        if f.exists():
+            return json.loads(f.read_text())["type_hashes"][0]["hash_string"]
+    raise AssertionError(f"no type description of {type_name} installed")
 
 
 @pytest.mark.skipif(not BINARY.exists(), reason="run `cargo build --release` first")
