@@ -23,6 +23,7 @@ mod markers;
 pub mod names;
 pub mod outputs;
 pub mod parameters;
+pub mod type_description;
 
 use std::net::Ipv4Addr;
 use std::sync::{Arc, Mutex};
@@ -80,6 +81,23 @@ impl Message for RelayPlan {}
 impl Message for SlotSetpoint {}
 impl Message for TriggerRequest {}
 impl Message for TriggerResponse {}
+
+/// Puts `typehash=RIHS01_...;` in the USER_DATA of every endpoint of a message type this
+/// crate knows, as rmw does, so that `ros2 topic info -v` shows the hashes (with the RustDDS
+/// patch `0003-endpoint-user-data`). Services would announce their service type's hash,
+/// which is not computed here: topics only.
+fn announce_type_hashes() {
+    for ros_name in crate::msgs::registered_types().filter(|n| n.contains("/msg/")) {
+        let (Some(hash), Some(dds_name)) = (
+            crate::msgs::type_hash::rihs01(ros_name),
+            crate::msgs::dds_type_name(ros_name),
+        ) else {
+            continue;
+        };
+        let user_data = format!("typehash={hash};");
+        rustdds::discovery::set_endpoint_user_data(&dds_name, user_data.as_bytes());
+    }
+}
 
 /// Diagnostics go out at least this often, as diagnostic_updater's default.
 const DIAGNOSTICS_PERIOD: Duration = Duration::from_secs(1);
@@ -189,6 +207,7 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
         env("ROS_LOCALHOST_ONLY").as_deref(),
         env("ROS_STATIC_PEERS").as_deref(),
     )?;
+    announce_type_hashes();
     let context = match discovery.range {
         // Only the loopback interface is used and advertised.
         discovery::Range::Localhost => {
@@ -229,6 +248,13 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
         mission_active: Arc::clone(&mission_active),
     };
     let parameter_task = tokio::spawn(parameter_services.serve(store, param_tx));
+    let type_description =
+        type_description::Service::create(&mut node, &ros.fully_qualified_name(), &service_qos)
+            .map_err(|detail| NodeError::Setup {
+                what: "service get_type_description".into(),
+                detail,
+            })?;
+    let type_description_task = tokio::spawn(type_description.serve());
 
     let topic = |node: &mut Node, name: &str, pkg: &str, ty: &str, qos: &QosProfile| {
         let n = topic_name(&ros, name)?;
@@ -495,8 +521,10 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
     // The tasks hold the DDS participant too: end them so that it is dropped here, which
     // tells the graph the node has left, instead of letting peers wait for its lease to end.
     parameter_task.abort();
+    type_description_task.abort();
     spinner_task.abort();
     drop(parameter_task.await);
+    drop(type_description_task.await);
     drop(spinner_task.await);
     Ok(())
 }

@@ -270,3 +270,67 @@ def test_a_whole_mission_with_a_walking_eavesdropper_keeps_its_promises(ros):
 
 def newest_first(plans):
     return sorted(plans, key=lambda p: -p.plan_id)
+
+
+def test_endpoints_announce_their_type_hashes(ros):
+    """`ros2 topic info -v` shows each endpoint's RIHS01 type hash, as for an rclcpp node."""
+    import json
+    import os
+    from pathlib import Path
+
+    def jazzy_hash(type_name):
+        pkg, kind, name = type_name.split("/")
+        for prefix in os.environ.get("AMENT_PREFIX_PATH", "").split(os.pathsep):
+            f = Path(prefix) / "share" / pkg / kind / f"{name}.json"
+            if f.exists():
+                return json.loads(f.read_text())["type_hashes"][0]["hash_string"]
+        raise AssertionError(f"no type description of {type_name} installed")
+
+    node = in_ns("/hash")
+    try:
+        topics = {
+            "/hash/relay/plan": ("publishers", "relay_planner/msg/RelayPlan"),
+            "/hash/relay/setpoint": ("publishers", "relay_planner/msg/SlotSetpoint"),
+            "/hash/relay/markers": ("publishers", "visualization_msgs/msg/MarkerArray"),
+            "/hash/relay/eavesdroppers": ("subscriptions", "geometry_msgs/msg/PoseArray"),
+            "/hash/relay/uav/odometry": ("subscriptions", "nav_msgs/msg/Odometry"),
+        }
+
+        def hashes(topic, kind):
+            get = ros.get_publishers_info_by_topic if kind == "publishers" else ros.get_subscriptions_info_by_topic
+            return [str(i.topic_type_hash) for i in get(topic) if i.node_namespace == "/hash"]
+
+        assert spin_until(ros, lambda: all(hashes(t, k) for t, (k, _) in topics.items()), 30), node.text()
+        for topic, (kind, type_name) in topics.items():
+            assert hashes(topic, kind) == [jazzy_hash(type_name)], topic
+    finally:
+        node.stop()
+
+
+def test_get_type_description_serves_what_the_node_publishes(ros):
+    from type_description_interfaces.srv import GetTypeDescription
+
+    node = in_ns("/types")
+    try:
+        ask = lambda name, h="": call(
+            ros,
+            GetTypeDescription,
+            "/types/relay_planner/get_type_description",
+            GetTypeDescription.Request(type_name=name, type_hash=h, include_type_sources=True),
+        )
+        plan_hash = [str(i.topic_type_hash) for i in ros.get_publishers_info_by_topic("/types/relay/plan")]
+        r = ask("relay_planner/msg/RelayPlan")
+        assert r.successful, r.failure_reason
+        d = r.type_description
+        assert d.type_description.type_name == "relay_planner/msg/RelayPlan"
+        assert [f.name for f in d.type_description.fields][:3] == ["header", "plan_id", "mission_start"]
+        names = {t.type_name for t in d.referenced_type_descriptions}
+        assert {"relay_planner/msg/SlotSetpoint", "std_msgs/msg/Header", "builtin_interfaces/msg/Time"} <= names
+        assert any("uint32 plan_id" in s.raw_file_contents for s in r.type_sources)
+        if plan_hash:
+            assert ask("relay_planner/msg/RelayPlan", plan_hash[0]).successful
+        wrong = ask("relay_planner/msg/RelayPlan", "RIHS01_" + "0" * 64)
+        assert not wrong.successful and "RIHS01_" in wrong.failure_reason
+        assert not ask("no_pkg/msg/Nothing").successful
+    finally:
+        node.stop()
