@@ -36,6 +36,7 @@ pub mod rcl_interfaces;
 pub mod relay_planner;
 pub mod rosgraph_msgs;
 pub mod sensor_msgs;
+pub mod service_types;
 pub mod std_msgs;
 pub mod std_srvs;
 pub mod type_hash;

@@ -8,7 +8,7 @@
 
 use sha2::{Digest, Sha256};
 
-use super::definition;
+use super::{definition, service_types};
 
 /// `type_description_interfaces/msg/FieldType` ids.
 pub mod type_id {
@@ -70,8 +70,10 @@ pub struct TypeDescription {
     pub referenced_type_descriptions: Vec<IndividualTypeDescription>,
 }
 
-/// The description of a registered type (`pkg/msg/Type`), `None` if it or a type it nests is
-/// not registered or its text does not parse.
+/// The description of a known type: a message (`pkg/msg/Type`), a service part
+/// (`pkg/srv/Name_Request`), or a service (`pkg/srv/Name`: its request, response and event
+/// messages, as rosidl describes services). `None` if it or a type it nests is unknown or
+/// its text does not parse.
 pub fn describe(type_name: &str) -> Option<TypeDescription> {
     let main = individual(type_name)?;
     let mut referenced: Vec<IndividualTypeDescription> = Vec::new();
@@ -170,9 +172,75 @@ fn nested_names(d: &IndividualTypeDescription) -> Vec<String> {
         .collect()
 }
 
-/// The fields of one registered type; an empty message gets rosidl's placeholder field.
+/// The `.msg` text of a known type.
+pub fn text(type_name: &str) -> Option<&'static str> {
+    definition::definition(type_name).or_else(|| {
+        service_types::TEXTS
+            .iter()
+            .find(|(name, _)| *name == type_name)
+            .map(|(_, text)| *text)
+    })
+}
+
+fn nested(name: &str, type_name: String) -> Field {
+    Field {
+        name: name.to_string(),
+        field_type: FieldType {
+            type_id: type_id::NESTED_TYPE,
+            capacity: 0,
+            string_capacity: 0,
+            nested_type_name: type_name,
+        },
+        default_value: String::new(),
+    }
+}
+
+/// A service (`pkg/srv/Name`) or its event message (`pkg/srv/Name_Event`), as rosidl
+/// generates them; `None` for anything else.
+fn service_part(type_name: &str) -> Option<IndividualTypeDescription> {
+    let mut parts = type_name.splitn(3, '/');
+    let (_, "srv", name) = (parts.next()?, parts.next()?, parts.next()?) else {
+        return None;
+    };
+    if name.ends_with("_Request") || name.ends_with("_Response") {
+        return None;
+    }
+    let fields = match type_name.strip_suffix("_Event") {
+        Some(service) => {
+            let one = |field: &str, part: &str| {
+                let mut f = nested(field, format!("{service}_{part}"));
+                f.field_type.type_id += type_id::BOUNDED_SEQUENCE;
+                f.field_type.capacity = 1;
+                f
+            };
+            text(&format!("{service}_Request"))?;
+            vec![
+                nested("info", "service_msgs/msg/ServiceEventInfo".into()),
+                one("request", "Request"),
+                one("response", "Response"),
+            ]
+        }
+        None => {
+            text(&format!("{type_name}_Request"))?;
+            vec![
+                nested("request_message", format!("{type_name}_Request")),
+                nested("response_message", format!("{type_name}_Response")),
+                nested("event_message", format!("{type_name}_Event")),
+            ]
+        }
+    };
+    Some(IndividualTypeDescription {
+        type_name: type_name.to_string(),
+        fields,
+    })
+}
+
+/// The fields of one known type; an empty message gets rosidl's placeholder field.
 fn individual(type_name: &str) -> Option<IndividualTypeDescription> {
-    let text = definition::definition(type_name)?;
+    if let Some(d) = service_part(type_name) {
+        return Some(d);
+    }
+    let text = text(type_name)?;
     let package = type_name.split('/').next()?;
     let mut fields = Vec::new();
     for line in text.lines() {
@@ -386,16 +454,58 @@ mod tests {
         ),
     ];
 
+    /// As [`JAZZY`], for the services the node serves.
+    const JAZZY_SERVICES: &[(&str, &str)] = &[
+        (
+            "rcl_interfaces/srv/GetParameters",
+            "RIHS01_bf9803d5c74cf989a5de3e0c2e99444599a627c7ff75f97b8c05b01003675cbc",
+        ),
+        (
+            "rcl_interfaces/srv/GetParameterTypes",
+            "RIHS01_da199c878688b3e530bdfe3ca8f74cb9fa0c303101e980a9e8f260e25e1c80ca",
+        ),
+        (
+            "rcl_interfaces/srv/SetParameters",
+            "RIHS01_56eed9a67e169f9cb6c1f987bc88f868c14a8fc9f743a263bc734c154015d7e0",
+        ),
+        (
+            "rcl_interfaces/srv/SetParametersAtomically",
+            "RIHS01_0e192ef259c07fc3c07a13191d27002222e65e00ccec653ca05e856f79285fcd",
+        ),
+        (
+            "rcl_interfaces/srv/ListParameters",
+            "RIHS01_3e6062bfbb27bfb8730d4cef2558221f51a11646d78e7bb30a1e83afac3aad9d",
+        ),
+        (
+            "rcl_interfaces/srv/DescribeParameters",
+            "RIHS01_845b484d71eb0673dae682f2e3ba3c4851a65a3dcfb97bddd82c5b57e91e4cff",
+        ),
+        (
+            "type_description_interfaces/srv/GetTypeDescription",
+            "RIHS01_69b9c19c1021405984cc60dbbb1edceb147a6538b411d812ba6afabeed962cd5",
+        ),
+        (
+            "std_srvs/srv/Trigger",
+            "RIHS01_eeff2cd6fa5ad9d27cdf4dec64818317839b62f212a91e6b5304b634b2062c5f",
+        ),
+    ];
+
     #[test]
     fn hashes_are_jazzys() {
         let mut wrong = Vec::new();
-        for (name, hash) in JAZZY {
+        for (name, hash) in JAZZY.iter().chain(JAZZY_SERVICES) {
             let ours = rihs01(name);
             if ours.as_deref() != Some(*hash) {
                 wrong.push(format!("{name}: {ours:?}"));
             }
         }
         assert!(wrong.is_empty(), "{wrong:#?}");
+        for name in service_types::SERVICES {
+            assert!(
+                JAZZY_SERVICES.iter().any(|(n, _)| n == name),
+                "{name} not checked"
+            );
+        }
     }
 
     #[test]

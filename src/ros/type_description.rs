@@ -122,7 +122,7 @@ pub fn answer(req: &GetTypeDescriptionRequest) -> GetTypeDescriptionResponse {
                 Some(TypeSource {
                     type_name: t.type_name.clone(),
                     encoding: "msg".into(),
-                    raw_file_contents: crate::msgs::definition(&t.type_name)?.to_string(),
+                    raw_file_contents: type_hash::text(&t.type_name)?.to_string(),
                 })
             })
             .collect()
