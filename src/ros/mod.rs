@@ -82,20 +82,26 @@ impl Message for SlotSetpoint {}
 impl Message for TriggerRequest {}
 impl Message for TriggerResponse {}
 
-/// Puts `typehash=RIHS01_...;` in the USER_DATA of every endpoint of a message type this
-/// crate knows, as rmw does, so that `ros2 topic info -v` shows the hashes (with the RustDDS
-/// patch `0003-endpoint-user-data`). Services would announce their service type's hash,
-/// which is not computed here: topics only.
+/// Puts `typehash=RIHS01_...;` in the USER_DATA of every endpoint of a type this crate
+/// knows, as rmw does, so that `ros2 topic info -v` shows the hashes (with the RustDDS patch
+/// `0003-endpoint-user-data`): a topic's message type hash, and for both endpoints of a
+/// service the service type's hash.
 fn announce_type_hashes() {
+    use crate::msgs::{dds_type_name, service_types, type_hash};
+    let announce = |dds_name: Option<String>, hash: Option<String>| {
+        if let (Some(dds_name), Some(hash)) = (dds_name, hash) {
+            let user_data = format!("typehash={hash};");
+            rustdds::discovery::set_endpoint_user_data(&dds_name, user_data.as_bytes());
+        }
+    };
     for ros_name in crate::msgs::registered_types().filter(|n| n.contains("/msg/")) {
-        let (Some(hash), Some(dds_name)) = (
-            crate::msgs::type_hash::rihs01(ros_name),
-            crate::msgs::dds_type_name(ros_name),
-        ) else {
-            continue;
-        };
-        let user_data = format!("typehash={hash};");
-        rustdds::discovery::set_endpoint_user_data(&dds_name, user_data.as_bytes());
+        announce(dds_type_name(ros_name), type_hash::rihs01(ros_name));
+    }
+    for service in service_types::SERVICES {
+        let hash = type_hash::rihs01(service);
+        for part in ["Request", "Response"] {
+            announce(dds_type_name(&format!("{service}_{part}")), hash.clone());
+        }
     }
 }
 

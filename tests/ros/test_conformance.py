@@ -88,6 +88,8 @@ def test_every_parameter_in_one_get_and_one_describe(ros):
         assert r.results[0].successful, r.results[0].reason
         mine = lambda: [e for e in events if e.node == "/dump/relay_planner"]
         assert spin_until(ros, mine, 5)
+        writers = [i for i in ros.get_publishers_info_by_topic("/parameter_events") if i.node_namespace == "/dump"]
+        assert writers and all(w.qos_profile.durability == DurabilityPolicy.VOLATILE for w in writers)
         assert [(p.name, p.value.double_value) for p in mine()[0].changed_parameters] == [("c2", 2300.0)]
     finally:
         node.stop()
@@ -332,5 +334,38 @@ def test_get_type_description_serves_what_the_node_publishes(ros):
         wrong = ask("relay_planner/msg/RelayPlan", "RIHS01_" + "0" * 64)
         assert not wrong.successful and "RIHS01_" in wrong.failure_reason
         assert not ask("no_pkg/msg/Nothing").successful
+    finally:
+        node.stop()
+
+
+def test_service_endpoints_announce_the_service_hash(ros):
+    import json
+    import os
+    from pathlib import Path
+
+    def jazzy_hash(type_name):
+        pkg, kind, name = type_name.split("/")
+        for prefix in os.environ.get("AMENT_PREFIX_PATH", "").split(os.pathsep):
+            f = Path(prefix) / "share" / pkg / kind / f"{name}.json"
+            if f.exists():
+                return json.loads(f.read_text())["type_hashes"][0]["hash_string"]
+        raise AssertionError(f"no type description of {type_name} installed")
+
+    node = in_ns("/srvhash")
+    try:
+        services = {
+            "replan": "std_srvs/srv/Trigger",
+            "get_parameters": "rcl_interfaces/srv/GetParameters",
+            "describe_parameters": "rcl_interfaces/srv/DescribeParameters",
+            "get_type_description": "type_description_interfaces/srv/GetTypeDescription",
+        }
+
+        def hashes(service):
+            topic = f"rq/srvhash/relay_planner/{service}Request"
+            return [str(i.topic_type_hash) for i in ros.get_subscriptions_info_by_topic(topic, no_mangle=True)]
+
+        assert spin_until(ros, lambda: all(hashes(s) for s in services), 30), node.text()
+        for service, type_name in services.items():
+            assert hashes(service) == [jazzy_hash(type_name)], service
     finally:
         node.stop()
