@@ -6,9 +6,12 @@ CLI makes. Run with the environment of scripts/setup_ros_venv.sh:
     source build/ros/env.sh && python -m pytest tests/ros -v
 """
 
+import json
 import math
+import os
 import signal
 import time
+from pathlib import Path
 
 import pytest
 import rclpy
@@ -33,6 +36,16 @@ def ros():
     yield node
     node.destroy_node()
     rclpy.shutdown()
+
+
+def jazzy_hash(type_name):
+    """The hash Jazzy's rosidl wrote for a type, from the installed share/<pkg>/<kind>/<Type>.json."""
+    pkg, kind, name = type_name.split("/")
+    for prefix in os.environ.get("AMENT_PREFIX_PATH", "").split(os.pathsep):
+        f = Path(prefix) / "share" / pkg / kind / f"{name}.json"
+        if f.exists():
+            return json.loads(f.read_text())["type_hashes"][0]["hash_string"]
+    raise AssertionError(f"no type description of {type_name} installed")
 
 
 def in_ns(ns, **kw):
@@ -276,18 +289,6 @@ def newest_first(plans):
 
 def test_endpoints_announce_their_type_hashes(ros):
     """`ros2 topic info -v` shows each endpoint's RIHS01 type hash, as for an rclcpp node."""
-    import json
-    import os
-    from pathlib import Path
-
-    def jazzy_hash(type_name):
-        pkg, kind, name = type_name.split("/")
-        for prefix in os.environ.get("AMENT_PREFIX_PATH", "").split(os.pathsep):
-            f = Path(prefix) / "share" / pkg / kind / f"{name}.json"
-            if f.exists():
-                return json.loads(f.read_text())["type_hashes"][0]["hash_string"]
-        raise AssertionError(f"no type description of {type_name} installed")
-
     node = in_ns("/hash")
     try:
         topics = {
@@ -339,18 +340,6 @@ def test_get_type_description_serves_what_the_node_publishes(ros):
 
 
 def test_service_endpoints_announce_the_service_hash(ros):
-    import json
-    import os
-    from pathlib import Path
-
-    def jazzy_hash(type_name):
-        pkg, kind, name = type_name.split("/")
-        for prefix in os.environ.get("AMENT_PREFIX_PATH", "").split(os.pathsep):
-            f = Path(prefix) / "share" / pkg / kind / f"{name}.json"
-            if f.exists():
-                return json.loads(f.read_text())["type_hashes"][0]["hash_string"]
-        raise AssertionError(f"no type description of {type_name} installed")
-
     node = in_ns("/srvhash")
     try:
         services = {
