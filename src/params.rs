@@ -1131,7 +1131,9 @@ pub fn to_yaml(s: &Scenario, node_name: &str) -> String {
         } else {
             format!("{}: {}", p.unit, p.description)
         };
-        out.push_str(&format!("    {line:<width$}  # {comment}\n"));
+        // Padded by hand: a format width is at most 65,535 (a long point list exceeds it).
+        let pad = " ".repeat(width - line.len());
+        out.push_str(&format!("    {line}{pad}  # {comment}\n"));
     }
     out
 }
@@ -1139,6 +1141,19 @@ pub fn to_yaml(s: &Scenario, node_name: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_parameter_file_with_very_long_lines_is_written() {
+        let mut s = Scenario::paper();
+        s.eavesdroppers_xy_m = (0..10_000)
+            .map(|k| Vector2::new(f64::from(k), -123.456_789))
+            .collect();
+        let yaml = to_yaml(&s, NODE_NAME);
+        let longest = yaml.lines().map(str::len).max().unwrap_or(0);
+        assert!(longest > 65_535, "{longest}");
+        let back = parse_scenario(&yaml, "written").expect("reads back");
+        assert_eq!(back.eavesdroppers_xy_m.len(), 10_000);
+    }
 
     /// Each declared bound is the validator's: its edge is refused, just inside is taken.
     #[test]
