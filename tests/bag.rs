@@ -455,3 +455,28 @@ fn static_positions_never_replan() {
     assert!(summary.mission_complete);
     assert!(summary.messages_per_s() > 0.0);
 }
+
+#[test]
+fn make_bag_refuses_options_out_of_range_before_writing() {
+    let dir = tempfile::tempdir().unwrap();
+    let cases: [(&str, fn(&mut MakeOptions)); 7] = [
+        ("--duration-s", |o| o.duration_s = f64::INFINITY),
+        ("--rate-hz", |o| o.rate_hz = f64::INFINITY),
+        ("--clock-hz", |o| o.clock_hz = f64::INFINITY),
+        ("--speed-mps", |o| o.speed_mps = f64::NAN),
+        ("--start-time-s", |o| o.start_time_s = f64::NAN),
+        ("--start-time-s", |o| o.start_time_s = -5.0),
+        ("--duration-s", |o| {
+            o.duration_s = 1.0e6;
+            o.rate_hz = 1.0e3;
+        }),
+    ];
+    for (i, (option, spoil)) in cases.iter().enumerate() {
+        let out = dir.path().join(format!("bad{i}"));
+        let mut o = MakeOptions::new(&out, relay_planner::model::Scenario::paper());
+        spoil(&mut o);
+        let err = make_bag(&o).expect_err(option).to_string();
+        assert!(err.contains(option), "{err}");
+        assert!(!out.exists(), "{option}: nothing is written");
+    }
+}

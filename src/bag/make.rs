@@ -69,14 +69,59 @@ fn point(p: Vector2<f64>) -> Point {
     }
 }
 
+/// Most timestamps a scripted bag may hold (position rounds and `/clock` messages together):
+/// about 2 GB of bag.
+pub const MAX_SCRIPTED_STEPS: f64 = 1.0e8;
+
+/// Latest bag time of a scripted message, s (rosbag2 stores nanoseconds in an i64).
+pub const MAX_BAG_TIME_S: f64 = 9.0e9;
+
+/// Checks the options before anything is written; the error names the option, its value and
+/// the limit.
+fn check(o: &MakeOptions) -> Result<(), BagError> {
+    let bad = |what: &str, v: f64, limit: &str| {
+        Err(BagError::Other(format!(
+            "make-bag: {what} = {v} is out of range: {limit}"
+        )))
+    };
+    if !(o.rate_hz.is_finite() && o.rate_hz > 0.0) {
+        return bad("--rate-hz", o.rate_hz, "must be finite and > 0");
+    }
+    if !(o.duration_s.is_finite() && o.duration_s >= 0.0) {
+        return bad("--duration-s", o.duration_s, "must be finite and >= 0");
+    }
+    if !(o.clock_hz.is_finite() && o.clock_hz >= 0.0) {
+        return bad(
+            "--clock-hz",
+            o.clock_hz,
+            "must be finite and >= 0 (0: no /clock)",
+        );
+    }
+    if !o.speed_mps.is_finite() {
+        return bad("--speed-mps", o.speed_mps, "must be finite");
+    }
+    if !(o.start_time_s.is_finite() && (0.0..=MAX_BAG_TIME_S).contains(&o.start_time_s)) {
+        let limit = format!("must be from 0 to {MAX_BAG_TIME_S:e} s");
+        return bad("--start-time-s", o.start_time_s, &limit);
+    }
+    if o.start_time_s + o.duration_s > MAX_BAG_TIME_S {
+        let limit = format!("the bag must end by {MAX_BAG_TIME_S:e} s of bag time");
+        return bad("--duration-s", o.duration_s, &limit);
+    }
+    let steps = o.duration_s * (o.rate_hz + o.clock_hz);
+    if steps > MAX_SCRIPTED_STEPS {
+        let limit = format!(
+            "duration_s * (rate_hz + clock_hz) = {steps:e} messages per topic, more than \
+             {MAX_SCRIPTED_STEPS:e}"
+        );
+        return bad("--duration-s", o.duration_s, &limit);
+    }
+    Ok(())
+}
+
 /// Writes the bag; returns the number of messages.
 pub fn make_bag(o: &MakeOptions) -> Result<u64, BagError> {
-    if !(o.rate_hz > 0.0 && o.duration_s >= 0.0 && o.clock_hz >= 0.0) {
-        return Err(BagError::Other(format!(
-            "make-bag: rate_hz must be > 0, duration_s and clock_hz >= 0 (got {}, {}, {})",
-            o.rate_hz, o.duration_s, o.clock_hz
-        )));
-    }
+    check(o)?;
     let frame = o.scenario.frame_id.clone();
     let mut w = BagWriter::create(&o.output, o.writer)?;
     if o.clock_hz > 0.0 {
