@@ -7,11 +7,11 @@
 //! announced on `/parameter_events`.
 
 use std::sync::atomic::{AtomicBool, Ordering};
-use std::sync::{Arc, Mutex};
+use std::sync::{Arc, Mutex, MutexGuard, PoisonError};
 
 use futures::StreamExt;
 use ros2_client::builtin_interfaces::Time;
-use ros2_client::parameters::raw;
+use ros2_client::parameters::{raw, ParameterType};
 use ros2_client::qos::{Durability, History, Reliability, WhenFull};
 use ros2_client::rcl_interfaces::{
     DescribeParametersRequest, DescribeParametersResponse, GetParameterTypesRequest,
@@ -33,18 +33,8 @@ use crate::params::{self, Bounds, ParamValue};
 /// The one node parameter that is not part of the scenario.
 pub const USE_SIM_TIME: &str = "use_sim_time";
 
-/// `rcl_interfaces/msg/ParameterType` values.
-mod kind {
-    pub const NOT_SET: u8 = 0;
-    pub const BOOL: u8 = 1;
-    pub const INTEGER: u8 = 2;
-    pub const DOUBLE: u8 = 3;
-    pub const STRING: u8 = 4;
-    pub const BOOL_ARRAY: u8 = 6;
-    pub const INTEGER_ARRAY: u8 = 7;
-    pub const DOUBLE_ARRAY: u8 = 8;
-    pub const STRING_ARRAY: u8 = 9;
-}
+/// `rcl_interfaces/msg/ParameterType` of "not set".
+const NOT_SET: u8 = ParameterType::NotSet as u8;
 
 /// The node's parameters: the live scenario (shared with the node) and `use_sim_time`.
 #[derive(Clone)]
@@ -57,11 +47,14 @@ pub struct Store {
 }
 
 impl Store {
+    /// The live scenario (a panic elsewhere while it was held leaves it whole: every write
+    /// is one assignment).
+    fn live(&self) -> MutexGuard<'_, Scenario> {
+        self.scenario.lock().unwrap_or_else(PoisonError::into_inner)
+    }
+
     fn snapshot(&self) -> Scenario {
-        match self.scenario.lock() {
-            Ok(s) => s.clone(),
-            Err(poisoned) => poisoned.into_inner().clone(),
-        }
+        self.live().clone()
     }
 
     /// Every declared name, in table order, `use_sim_time` last.
@@ -97,10 +90,7 @@ impl Store {
     }
 
     fn commit(&self, s: &Scenario) {
-        match self.scenario.lock() {
-            Ok(mut live) => *live = s.clone(),
-            Err(poisoned) => *poisoned.into_inner() = s.clone(),
-        }
+        *self.live() = s.clone();
     }
 }
 
@@ -117,24 +107,18 @@ fn set_one(s: &mut Scenario, name: &str, value: &RosValue) -> Result<(), String>
         ));
     }
     let v = from_ros(value).ok_or_else(|| {
-        format!(
-            "parameter '{name}': {} values are not supported",
-            type_name(value)
-        )
+        let kind = if matches!(value, RosValue::NotSet) {
+            "unset"
+        } else {
+            "byte array"
+        };
+        format!("parameter '{name}': {kind} values are not supported")
     })?;
     params::set_parameter(s, name, &v).map_err(|e| e.to_string())
 }
 
-fn type_name(v: &RosValue) -> &'static str {
-    match v {
-        RosValue::NotSet => "unset",
-        RosValue::ByteArray(_) => "byte array",
-        _ => "these",
-    }
-}
-
 /// A scenario value as ros2-client's.
-pub fn to_ros(v: &ParamValue) -> RosValue {
+fn to_ros(v: &ParamValue) -> RosValue {
     match v {
         ParamValue::Bool(b) => RosValue::Boolean(*b),
         ParamValue::Integer(i) => RosValue::Integer(*i),
@@ -148,7 +132,7 @@ pub fn to_ros(v: &ParamValue) -> RosValue {
 }
 
 /// ros2-client's value as a scenario value (`None` for unset and byte arrays).
-pub fn from_ros(v: &RosValue) -> Option<ParamValue> {
+fn from_ros(v: &RosValue) -> Option<ParamValue> {
     Some(match v {
         RosValue::Boolean(b) => ParamValue::Bool(*b),
         RosValue::Integer(i) => ParamValue::Integer(*i),
@@ -162,24 +146,16 @@ pub fn from_ros(v: &RosValue) -> Option<ParamValue> {
     })
 }
 
+/// The `rcl_interfaces/msg/ParameterType` of a value.
 fn type_code(v: &ParamValue) -> u8 {
-    match v {
-        ParamValue::Bool(_) => kind::BOOL,
-        ParamValue::Integer(_) => kind::INTEGER,
-        ParamValue::Double(_) => kind::DOUBLE,
-        ParamValue::String(_) => kind::STRING,
-        ParamValue::BoolArray(_) => kind::BOOL_ARRAY,
-        ParamValue::IntegerArray(_) => kind::INTEGER_ARRAY,
-        ParamValue::DoubleArray(_) => kind::DOUBLE_ARRAY,
-        ParamValue::StringArray(_) => kind::STRING_ARRAY,
-    }
+    to_ros(v).to_parameter_type() as u8
 }
 
 /// The descriptor of `name` (type `NOT_SET` and no description if it is not declared).
 pub fn descriptor(store: &Store, name: &str) -> raw::ParameterDescriptor {
     let mut d = raw::ParameterDescriptor {
         name: name.to_string(),
-        r#type: kind::NOT_SET,
+        r#type: NOT_SET,
         description: String::new(),
         additional_constraints: String::new(),
         read_only: false,
@@ -354,7 +330,7 @@ impl Services {
                     drop(self.get.async_send_response(id, GetParametersResponse { values }).await);
                 }
                 Some(Ok((id, req))) = types.next() => {
-                    let values = req.names.iter().map(|n| store.value(n).as_ref().map_or(kind::NOT_SET, type_code)).collect();
+                    let values = req.names.iter().map(|n| store.value(n).as_ref().map_or(NOT_SET, type_code)).collect();
                     drop(self.types.async_send_response(id, GetParameterTypesResponse { values }).await);
                 }
                 Some(Ok((id, req))) = list.next() => {
@@ -439,20 +415,20 @@ mod tests {
         let st = store();
         for name in st.names() {
             let d = descriptor(&st, &name);
-            assert_ne!(d.r#type, kind::NOT_SET, "{name}");
+            assert_ne!(d.r#type, NOT_SET, "{name}");
             assert!(!d.description.is_empty(), "{name} has no description");
         }
         let h = descriptor(&st, "horizon_s");
         assert!(h.description.contains("[s]"), "{}", h.description);
         assert!(h.additional_constraints.contains("> 0"));
         let it = descriptor(&st, "max_iterations");
-        assert_eq!(it.r#type, kind::INTEGER);
+        assert_eq!(it.r#type, ParameterType::Integer as u8);
         assert_eq!(it.integer_range.len(), 1);
         assert_eq!(it.integer_range[0].from_value, 1);
         let th = descriptor(&st, "replan_threshold_m");
         assert_eq!(th.floating_point_range[0].from_value, 0.0);
         assert!(descriptor(&st, USE_SIM_TIME).read_only);
-        assert_eq!(descriptor(&st, "no_such").r#type, kind::NOT_SET);
+        assert_eq!(descriptor(&st, "no_such").r#type, NOT_SET);
     }
 
     #[test]
