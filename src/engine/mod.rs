@@ -193,7 +193,7 @@ pub struct Diagnostics {
     pub last_rejection: Option<Rejection>,
     pub plans_published: u32,
     pub mission_complete: bool,
-    /// The mission flown so far.
+    /// The mission flown so far: the engine's ledger itself (every setpoint sent, across plans).
     pub flown: Ledger,
 }
 
@@ -254,8 +254,6 @@ pub struct Engine {
     /// Slots between a replan request and the slot its plan starts at: enough for the
     /// solve to finish in time (grown after a late plan, from the last solve time).
     lead_slots: u32,
-    /// What the setpoints sent so far used and delivered.
-    flown: Ledger,
 }
 
 impl Engine {
@@ -282,13 +280,12 @@ impl Engine {
             },
             final_velocity: None,
             lead_slots: 1,
-            flown: Ledger::default(),
         }
     }
 
     /// The mission flown so far (every setpoint sent, across plans).
     pub fn flown(&self) -> &Ledger {
-        &self.flown
+        &self.diag.flown
     }
 
     /// The plan being flown.
@@ -622,7 +619,7 @@ impl Engine {
     /// Source and relay energy, J, of the flown slots and of the current plan's slots up to
     /// mission slot `k`.
     fn committed_energy_j(&self, k: u32) -> (f64, f64) {
-        let (mut source_j, mut relay_j) = (self.flown.source_j, self.flown.relay_j);
+        let (mut source_j, mut relay_j) = (self.diag.flown.source_j, self.diag.flown.relay_j);
         if let Some(cur) = &self.current {
             let dt = cur.scenario.slot_s;
             for slot in self.last_setpoint_slot + 1..=k {
@@ -683,8 +680,7 @@ impl Engine {
         self.diag.mission_complete = false;
         self.last_setpoint_slot = 0;
         self.final_velocity = None;
-        self.flown = Ledger::default();
-        self.diag.flown = self.flown;
+        self.diag.flown = Ledger::default();
         self.pending_trigger = None;
         let mission = Mission::from_scenario(&s);
         let req = self.request(now_s, s, mission, None, 1, "service: new mission".into());
@@ -788,7 +784,7 @@ impl Engine {
         out.push(Output::Plan {
             plan: Box::new(active.clone()),
             mission_start_s: self.mission_start_s.unwrap_or(0.0),
-            flown: self.flown,
+            flown: self.diag.flown,
         });
         self.current = Some(active);
         out.push(Output::Diagnostics(self.diag.clone()));
@@ -844,9 +840,9 @@ impl Engine {
         };
         if let Some(figures) = cur.evaluation.slots.get(i as usize) {
             let dt = cur.scenario.slot_s;
-            self.flown
+            self.diag
+                .flown
                 .record(figures, sp.source_power_w, sp.relay_power_w, dt);
-            self.diag.flown = self.flown;
         }
     }
 
