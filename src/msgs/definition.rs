@@ -160,9 +160,14 @@ fn short_name(full: &str) -> String {
     }
 }
 
-/// The type token of every field line (constants, comments, blank lines and the `---` of a
-/// service skipped), in order.
+/// The type token of every field line, in order.
 fn field_types(text: &str) -> impl Iterator<Item = &str> {
+    fields(text).map(|(ty, _, _)| ty)
+}
+
+/// `(type, name, default value)` of every field line (constants, comments, blank lines and
+/// the `---` of a service skipped), in order; the default is empty when there is none.
+pub(super) fn fields(text: &str) -> impl Iterator<Item = (&str, &str, &str)> {
     text.lines().filter_map(|line| {
         let line = line.trim();
         if line.is_empty() || line.starts_with('#') || line.starts_with("---") {
@@ -171,18 +176,21 @@ fn field_types(text: &str) -> impl Iterator<Item = &str> {
         let (ty, rest) = line.split_once(char::is_whitespace)?;
         let rest = rest.trim_start();
         // A constant is `TYPE NAME=VALUE` (spaces allowed around `=`).
-        let after_name = rest.trim_start_matches(|c: char| c.is_alphanumeric() || c == '_');
+        let name_end = rest
+            .find(|c: char| !(c.is_alphanumeric() || c == '_'))
+            .unwrap_or(rest.len());
+        let (name, after_name) = rest.split_at(name_end);
         if after_name.trim_start().starts_with('=') {
-            None
-        } else {
-            Some(ty)
+            return None;
         }
+        let default = after_name.split('#').next().unwrap_or("").trim();
+        Some((ty, name, default))
     })
 }
 
 /// The full name of a field's message type (array and string bounds stripped), relative
 /// names resolved in `package`; `None` for a primitive.
-fn nested_type(field_type: &str, package: &str) -> Option<String> {
+pub(super) fn nested_type(field_type: &str, package: &str) -> Option<String> {
     let base = field_type.split(['[', '<']).next().unwrap_or(field_type);
     if PRIMITIVES.contains(&base) {
         return None;

@@ -243,22 +243,14 @@ fn individual(type_name: &str) -> Option<IndividualTypeDescription> {
     let text = text(type_name)?;
     let package = type_name.split('/').next()?;
     let mut fields = Vec::new();
-    for line in text.lines() {
-        let line = line.split('#').next().unwrap_or("").trim();
-        if line.is_empty() || line.starts_with("---") {
-            continue;
-        }
-        let mut words = line.split_whitespace();
-        let (Some(ty), Some(name)) = (words.next(), words.next()) else {
+    for (ty, name, default) in definition::fields(text) {
+        if name.is_empty() {
             return None;
-        };
-        if name.contains('=') || words.clone().next().is_some_and(|w| w.starts_with('=')) {
-            continue; // a constant
         }
         fields.push(Field {
             name: name.to_string(),
             field_type: field_type(ty, package)?,
-            default_value: words.collect::<Vec<_>>().join(" "),
+            default_value: default.to_string(),
         });
     }
     if fields.is_empty() {
@@ -307,12 +299,8 @@ fn field_type(token: &str, package: &str) -> Option<FieldType> {
         "string" => type_id::STRING,
         "wstring" if string_capacity > 0 => type_id::BOUNDED_WSTRING,
         "wstring" => type_id::WSTRING,
-        other => {
-            nested_type_name = match other.split('/').collect::<Vec<_>>().as_slice() {
-                [pkg, ty] => format!("{pkg}/msg/{ty}"),
-                [ty] => format!("{package}/msg/{ty}"),
-                _ => return None,
-            };
+        _ => {
+            nested_type_name = definition::nested_type(base, package)?;
             type_id::NESTED_TYPE
         }
     };
