@@ -241,12 +241,13 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
         )
         .map_err(setup("node"))?;
     let service_qos = reliable(Durability::Volatile, 10);
-    let parameter_services =
-        parameters::Services::create(&mut node, &ros.fully_qualified_name(), &service_qos)
-            .map_err(|(what, detail)| NodeError::Setup {
-                what: format!("parameter service {what}"),
-                detail,
-            })?;
+    // Also the diagnostics' hardware_id, so a fleet's statuses tell their planners apart.
+    let full_name = ros.fully_qualified_name();
+    let parameter_services = parameters::Services::create(&mut node, &full_name, &service_qos)
+        .map_err(|(what, detail)| NodeError::Setup {
+            what: format!("parameter service {what}"),
+            detail,
+        })?;
     let mission_active = Arc::new(std::sync::atomic::AtomicBool::new(true));
     let store = parameters::Store {
         scenario: Arc::clone(&shared),
@@ -254,12 +255,11 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
         mission_active: Arc::clone(&mission_active),
     };
     let parameter_task = tokio::spawn(parameter_services.serve(store, param_tx));
-    let type_description =
-        type_description::Service::create(&mut node, &ros.fully_qualified_name(), &service_qos)
-            .map_err(|detail| NodeError::Setup {
-                what: "service get_type_description".into(),
-                detail,
-            })?;
+    let type_description = type_description::Service::create(&mut node, &full_name, &service_qos)
+        .map_err(|detail| NodeError::Setup {
+        what: "service get_type_description".into(),
+        detail,
+    })?;
     let type_description_task = tokio::spawn(type_description.serve());
 
     let topic = |node: &mut Node, name: &str, pkg: &str, ty: &str, qos: &QosProfile| {
@@ -343,8 +343,7 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
         "Odometry",
         &INPUT_QOS,
     )?;
-    // ros2-client's own /clock reader is typed builtin_interfaces/Time and does not match
-    // rosgraph_msgs/Clock publishers, so the node keeps simulated time itself, and reads
+    // The node keeps simulated time itself (ros2-client's clock is not used), and reads
     // /clock only with use_sim_time.
     let sub_clock = if use_sim_time {
         let t_clock = topic(
@@ -392,7 +391,6 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
         rosout: ros.rosout_logs(),
     };
     let log = |node: &Node, level: Level, msg: &str| logger.log(node, level, msg);
-    let hardware_id = ros.fully_qualified_name();
 
     if !discovery.static_peers.is_empty() {
         let peers = discovery.static_peers.join(";");
@@ -464,7 +462,7 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
                 Output::SolveRequested(req) => spawn_solve(req),
                 Output::Log(level, msg) => log(&node, level, &msg),
                 Output::MissionComplete => {}
-                other => publish(&out, &engine, other, &frame(), &hardware_id, now_s(sim_now)),
+                other => publish(&out, &engine, other, &frame(), &full_name, now_s(sim_now)),
             }
         }
         let input = tokio::select! {
@@ -472,7 +470,7 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
             _ = tick.tick() => Input::Tick,
             _ = diagnostics_tick.tick() => {
                 let d = Output::Diagnostics(engine.diagnostics().clone());
-                publish(&out, &engine, d, &frame(), &hardware_id, now_s(sim_now));
+                publish(&out, &engine, d, &frame(), &full_name, now_s(sim_now));
                 continue;
             }
             Some(c) = next_if_some(&mut clock_stream) => match c {
