@@ -132,7 +132,7 @@ CASES = [
 
 @pytest.mark.skipif(not BINARY.exists(), reason="run `cargo build --release` first")
 @pytest.mark.parametrize("name,storage,compression", CASES, ids=[c[0] for c in CASES])
-def test_rosbags_bag_replays(tmp_path, name, storage, compression):
+def test_rosbags_bag_replays(tmp_path, name, storage, compression, jazzy_type_hash):
     bag = tmp_path / "in"
     write_input(bag, storage, compression)
     out, dump, stderr = replay(bag, tmp_path)
@@ -186,16 +186,6 @@ def test_rosbags_bag_replays(tmp_path, name, storage, compression):
         tm = t["topic_metadata"]
         assert tm["type_description_hash"] == jazzy_type_hash(tm["type"]), tm["name"]
 
-
-def jazzy_type_hash(type_name):
-    """The hash rosidl_generator_type_description wrote for a type: from the installed
-    share/<pkg>/msg/<Type>.json (the wheels, or this package's interfaces)."""
-    pkg, kind, name = type_name.split("/")
-    for prefix in os.environ.get("AMENT_PREFIX_PATH", "").split(os.pathsep):
-        f = Path(prefix) / "share" / pkg / kind / f"{name}.json"
-        if f.exists():
-            return json.loads(f.read_text())["type_hashes"][0]["hash_string"]
-    raise AssertionError(f"no type description of {type_name} installed")
 
 
 @pytest.mark.skipif(not BINARY.exists(), reason="run `cargo build --release` first")

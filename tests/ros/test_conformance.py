@@ -6,12 +6,9 @@ CLI makes. Run with the environment of scripts/setup_ros_venv.sh:
     source build/ros/env.sh && python -m pytest tests/ros -v
 """
 
-import json
 import math
-import os
 import signal
 import time
-from pathlib import Path
 
 import pytest
 import rclpy
@@ -36,16 +33,6 @@ def ros():
     yield node
     node.destroy_node()
     rclpy.shutdown()
-
-
-def jazzy_hash(type_name):
-    """The hash Jazzy's rosidl wrote for a type, from the installed share/<pkg>/<kind>/<Type>.json."""
-    pkg, kind, name = type_name.split("/")
-    for prefix in os.environ.get("AMENT_PREFIX_PATH", "").split(os.pathsep):
-        f = Path(prefix) / "share" / pkg / kind / f"{name}.json"
-        if f.exists():
-            return json.loads(f.read_text())["type_hashes"][0]["hash_string"]
-    raise AssertionError(f"no type description of {type_name} installed")
 
 
 def in_ns(ns, **kw):
@@ -287,7 +274,7 @@ def newest_first(plans):
     return sorted(plans, key=lambda p: -p.plan_id)
 
 
-def test_endpoints_announce_their_type_hashes(ros):
+def test_endpoints_announce_their_type_hashes(ros, jazzy_type_hash):
     """`ros2 topic info -v` shows each endpoint's RIHS01 type hash, as for an rclcpp node."""
     node = in_ns("/hash")
     try:
@@ -305,7 +292,7 @@ def test_endpoints_announce_their_type_hashes(ros):
 
         assert spin_until(ros, lambda: all(hashes(t, k) for t, (k, _) in topics.items()), 30), node.text()
         for topic, (kind, type_name) in topics.items():
-            assert hashes(topic, kind) == [jazzy_hash(type_name)], topic
+            assert hashes(topic, kind) == [jazzy_type_hash(type_name)], topic
     finally:
         node.stop()
 
@@ -339,7 +326,7 @@ def test_get_type_description_serves_what_the_node_publishes(ros):
         node.stop()
 
 
-def test_service_endpoints_announce_the_service_hash(ros):
+def test_service_endpoints_announce_the_service_hash(ros, jazzy_type_hash):
     node = in_ns("/srvhash")
     try:
         services = {
@@ -355,6 +342,6 @@ def test_service_endpoints_announce_the_service_hash(ros):
 
         assert spin_until(ros, lambda: all(hashes(s) for s in services), 30), node.text()
         for service, type_name in services.items():
-            assert hashes(service) == [jazzy_hash(type_name)], service
+            assert hashes(service) == [jazzy_type_hash(type_name)], service
     finally:
         node.stop()
