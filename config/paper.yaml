@@ -45,3 +45,4 @@
     min_replan_interval_s: 5.0            # s: shortest time between two replan requests
     frame_id: map                         # frame of every published position (header.frame_id)
     replan_max_iterations: 5              # integer >= 1: outer-iteration cap of a (warm-started) replan
+    anytime: true                         # a quick plan within a slot of start-up and of each trigger, then improved plans until converged

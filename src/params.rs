@@ -376,6 +376,12 @@ pub const PARAMETERS: &[ParamInfo] = &[
         "",
         "node: outer-iteration cap of a replan (warm-started), bounding replan latency",
     ),
+    info(
+        "anytime",
+        "",
+        "node: a quick plan within a slot of start-up and of each replan trigger, then \
+         improved plans in legs of 1, 2, 4, ... outer iterations until one converges",
+    ),
 ];
 
 fn xy(p: &Vector2<f64>) -> ParamValue {
@@ -423,6 +429,7 @@ pub fn get_parameter(s: &Scenario, name: &str) -> Option<ParamValue> {
         "relay_power_peak_dbm" => peak(s.relay_power_peak_dbm),
         "multi_start" => Bool(s.multi_start),
         "joint_step" => Bool(s.joint_step),
+        "anytime" => Bool(s.anytime),
         "replan_threshold_m" => Double(s.replan_threshold_m),
         "min_replan_interval_s" => Double(s.min_replan_interval_s),
         "frame_id" => ParamValue::String(s.frame_id.clone()),
@@ -564,6 +571,7 @@ fn assign(s: &mut Scenario, name: &str, v: &ParamValue) -> Result<(), ParamsErro
         "relay_power_peak_dbm" => s.relay_power_peak_dbm = to_peak(name, v)?,
         "multi_start" => s.multi_start = to_bool(name, v)?,
         "joint_step" => s.joint_step = to_bool(name, v)?,
+        "anytime" => s.anytime = to_bool(name, v)?,
         "replan_threshold_m" => s.replan_threshold_m = to_double(name, v)?,
         "min_replan_interval_s" => s.min_replan_interval_s = to_double(name, v)?,
         "replan_max_iterations" => s.replan_max_iterations = to_u32(name, v)?,

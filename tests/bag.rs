@@ -90,13 +90,20 @@ fn walking_eavesdropper_replays_in_both_storages() {
         // x = 100, so it has moved more than 10 m first at the input of t = 1003 s (slot 4)
         // and the replan starts at the next slot boundary.
         assert!((ps[0].mission_start.as_secs_f64() - 1000.0).abs() < 1e-9);
+        // Anytime: the quick start-up plan, then its legs until one converges.
+        let moved = ps
+            .iter()
+            .position(|p| !p.trigger.starts_with("startup"))
+            .expect("a replan");
+        assert!(moved >= 2, "a start-up leg follows the quick plan");
+        assert_eq!(ps[1].trigger, "startup, leg 2");
         assert!(
-            ps[1].trigger.starts_with("eavesdroppers moved"),
+            ps[moved].trigger.starts_with("eavesdroppers moved"),
             "{}",
-            ps[1].trigger
+            ps[moved].trigger
         );
-        assert_eq!(ps[1].first_slot, 5);
-        for p in &ps[1..] {
+        assert_eq!(ps[moved].first_slot, 5);
+        for p in &ps[moved..] {
             assert!(
                 p.trigger.starts_with("eavesdroppers moved"),
                 "{}",
@@ -354,7 +361,8 @@ fn unknown_topics_are_skipped_and_remaps_apply() {
     .unwrap();
     assert_eq!(summary.read.get(EAVESDROPPERS), Some(&2));
     assert_eq!(summary.skipped.get("/chatter"), Some(&1));
-    assert_eq!(summary.plans.len(), 1);
+    // The start-up legs only: the one eavesdropper message did not move it.
+    assert!(summary.plans.iter().all(|p| p.trigger.starts_with("startup")));
     assert!(summary.mission_complete);
     // Without /clock the log time is the clock: the mission starts at the first message.
     let ps = plans(&dir.path().join("out"));
@@ -451,7 +459,10 @@ fn static_positions_never_replan() {
     make_bag(&o).unwrap();
     let summary = run(&input, &dir.path().join("out")).unwrap();
     assert_eq!(summary.input_messages(), 3 * 501);
-    assert_eq!(summary.plans.len(), 1, "{summary}");
+    assert!(
+        summary.plans.iter().all(|p| p.trigger.starts_with("startup")),
+        "{summary}"
+    );
     assert!(summary.mission_complete);
     assert!(summary.messages_per_s() > 0.0);
 }

@@ -16,6 +16,9 @@ fn short() -> Scenario {
     s.max_iterations = 30;
     // As the EngineConfig the replanning tests use (a parameter set reloads it from here).
     s.min_replan_interval_s = 0.0;
+    // One plan per trigger: these tests follow single replans; the anytime legs have
+    // their own tests below (`anytime()`).
+    s.anytime = false;
     s
 }
 
@@ -341,14 +344,37 @@ fn a_speed_limit_lowered_in_flight_binds_on_the_replanned_slots() {
             scenario: Box::new(lowered),
         },
     );
+    // The plan in force breaks the new limit: the fallback takes over at the next slot.
+    assert!(
+        out.iter().any(|o| matches!(o, Output::Log(_, m)
+            if m.contains("breaks the new limits") && m.contains("over v_max_mps"))),
+        "{out:?}"
+    );
+    // Slot 2 is flying (its setpoint went at 1.0 s): the fallback flies slot 3.
     out.extend(drive(&mut e, 2.0, Input::Tick));
+    out.extend(drive(&mut e, 3.0, Input::Tick));
     let p = plans(&out);
-    assert_eq!(p.len(), 1, "{out:?}");
-    assert_eq!(p[0].trigger, "parameter v_max_mps");
-    let v = &p[0].plan.velocity_mps;
+    assert_eq!(p.len(), 2, "{out:?}");
+    assert_eq!(
+        (p[0].trigger.as_str(), p[0].first_slot),
+        ("fallback: parameter v_max_mps", 3)
+    );
+    assert!(p[0].status.starts_with("fallback"), "{}", p[0].status);
+    // Then a replan from the fallback's state meets the limit.
+    assert_eq!(
+        (p[1].trigger.as_str(), p[1].first_slot),
+        ("parameter v_max_mps", 4)
+    );
+    let v = &p[1].plan.velocity_mps;
     for speed in v[1..v.len() - 1].iter().map(|v| v.norm()) {
         assert!(speed <= v_max * (1.0 + 1e-6), "{speed} > {v_max}");
     }
+    // No setpoint after the set goes faster than the UAV was going or the new limit.
+    let sp = setpoints(&out);
+    assert_eq!(sp.len(), 2);
+    let at_set = p[0].plan.velocity_mps[0].norm().max(v_max);
+    assert!(sp.iter().all(|s| s.velocity_mps.norm() <= at_set + 1e-9));
+    assert!(sp[1].velocity_mps.norm() <= v_max * (1.0 + 1e-6));
 }
 
 /// Flies a whole mission with an eavesdropper walking 5 m/s (a replan every other slot) and
@@ -642,4 +668,107 @@ fn a_long_expected_solve_shortens_the_lead_instead_of_skipping_the_replan() {
     let reqs = requests(&out);
     assert_eq!(reqs.len(), 1, "{out:?}");
     assert!(reqs[0].first_slot <= 40 && reqs[0].mission.slots >= 2);
+}
+
+/// The short scenario planned anytime, over 60 slots (a coarse grid of 20 fits).
+fn anytime() -> Scenario {
+    let mut s = short();
+    s.horizon_s = 60.0;
+    s.anytime = true;
+    s
+}
+
+/// Starts the engine, running every requested solve inline (the legs that follow too).
+fn start_anytime(engine: &mut Engine) -> Vec<Output> {
+    let mut out = engine.start(0.0);
+    let mut i = 0;
+    while i < out.len() {
+        if let Output::SolveRequested(req) = &out[i] {
+            let result = relay_planner::engine::solve(req);
+            out.extend(engine.handle(
+                0.0,
+                Input::SolveFinished {
+                    id: req.id,
+                    result,
+                    solve_time_s: 0.5,
+                },
+            ));
+        }
+        i += 1;
+    }
+    out
+}
+
+/// Ticks once per slot from `from` to `to` s (inclusive), solving inline.
+fn fly(e: &mut Engine, from: u32, to: u32) -> Vec<Output> {
+    (from..=to)
+        .flat_map(|t| drive(e, f64::from(t), Input::Tick))
+        .collect()
+}
+
+#[test]
+fn anytime_startup_flies_a_quick_plan_at_once_then_better_legs_until_one_converges() {
+    let s = anytime();
+    let mut e = Engine::new(s.clone(), replanning());
+    let mut out = start_anytime(&mut e);
+    // The quick plan is there at once: the mission starts with it.
+    assert_eq!(e.mission_start_s(), Some(0.0));
+    assert!(e.refining());
+    out.extend(fly(&mut e, 0, 59));
+    let p = plans(&out);
+    assert!(p.len() >= 2, "{p:?}");
+    assert_eq!((p[0].trigger.as_str(), p[0].first_slot), ("startup", 1));
+    for (i, plan) in p.iter().enumerate() {
+        let leg = plan.leg.as_ref().expect("a planned leg");
+        assert_eq!(leg.number as usize, i + 1);
+        assert!(
+            validate_with(&plan.scenario, &plan.plan, (i > 0).then(|| *plan.plan.velocity_mps.last().unwrap())).is_empty(),
+            "leg {} invalid",
+            i + 1
+        );
+        assert_eq!(plan.first_slot as usize + plan.plan.slots() - 1, 60);
+    }
+    assert_eq!(p[1].trigger, "startup, leg 2");
+    // The sequence ended (a leg converged), better than the quick plan.
+    assert!(!e.refining());
+    let (quick, last) = (&p[0].evaluation, &p.last().unwrap().evaluation);
+    assert!(
+        last.see_bits_per_joule > quick.see_bits_per_joule,
+        "{} <= {}",
+        last.see_bits_per_joule,
+        quick.see_bits_per_joule
+    );
+    // Every slot flown once, the budgets kept.
+    let sp = setpoints(&out);
+    assert_eq!(sp.len(), 60);
+    let n = sp.len() as f64;
+    let mean_source = sp.iter().map(|s| s.source_power_w).sum::<f64>() / n;
+    assert!(mean_source <= s.source_power_avg_w() * (1.0 + 1e-6));
+}
+
+#[test]
+fn anytime_replans_fly_a_one_iteration_plan_from_the_next_slot_then_legs() {
+    let s = anytime();
+    let mut e = Engine::new(s, replanning());
+    start_anytime(&mut e);
+    // Solves report 0.5 s (one outer iteration's worth): the cold leg is asked for some
+    // 20 slots ahead, and the sequence has ended by slot 31.
+    fly(&mut e, 0, 30);
+    assert!(!e.refining(), "the start-up sequence has converged by slot 31");
+    let moved = vec![Vector2::new(100.0, 100.0)];
+    let mut out = drive(&mut e, 30.3, Input::Eavesdroppers(moved));
+    let reqs = requests(&out);
+    assert_eq!(reqs.len(), 1);
+    assert_eq!(reqs[0].leg.kind, relay_planner::engine::LegKind::Warm { cap: 1 });
+    out.extend(fly(&mut e, 31, 59));
+    let p = plans(&out);
+    // Within one slot boundary of the trigger: slot 32 starts at 31 s.
+    assert_eq!(p[0].first_slot, 32);
+    assert!(p[0].trigger.starts_with("eavesdroppers moved"), "{}", p[0].trigger);
+    assert!(p.len() >= 2, "legs follow: {p:?}");
+    for (i, plan) in p.iter().enumerate() {
+        assert_eq!(plan.leg.as_ref().unwrap().number as usize, i + 1);
+        assert!(plan.first_slot > p[0].first_slot || i == 0);
+    }
+    assert!(!e.refining());
 }

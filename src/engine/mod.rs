@@ -5,7 +5,8 @@
 //! Time is the mission clock in seconds (ROS time), passed with every input.
 //!
 //! - The first plan is requested at [`Engine::start`]; slot 1 starts when it is ready, so
-//!   every slot flown is a planned one.
+//!   every slot flown is a planned one. With `anytime` (the default) it is a quick plan, and
+//!   better ones follow in legs ([`leg`]), each taking over at a slot boundary.
 //! - Moved inputs (a ground node or eavesdropper by more than `replan_threshold_m`), a
 //!   planning-parameter change or the replan service ask for a replan from the end of the
 //!   current slot over the remaining slots, to the same final point and final velocity,
@@ -13,19 +14,24 @@
 //!   one pending request; requests are at least `min_replan_interval_s` apart.
 //! - A finished replan takes over at the next slot boundary if it starts there; a late,
 //!   failed or invalid one is dropped and the current plan kept.
+//! - A parameter set that leaves the plan in force above a lowered limit puts the safe
+//!   [`fallback`] in its place from the next slot boundary, then replans from it.
 //! - After the last slot the mission is complete and no setpoint is sent; the replan service
 //!   then starts a new mission of `horizon_s` from where the UAV is.
 
+pub mod fallback;
 mod ledger;
+pub mod leg;
 
 use nalgebra::Vector2;
 
 pub use ledger::{remaining_average_w, Ledger};
+pub use leg::{Leg, LegKind};
 
 use crate::model::scenario::w_to_dbm;
 use crate::model::validate::validate_with;
 use crate::model::{evaluate, Evaluation, Plan, Scenario};
-use crate::planner::{plan_mission_warm, Design, Mission, PlanOutcome};
+use crate::planner::{plan_mission_quick, plan_mission_warm, Design, Mission, PlanOutcome, Silent};
 
 /// Replanning settings (node parameters beside the scenario's).
 #[derive(Debug, Clone, PartialEq)]
@@ -53,11 +59,12 @@ impl EngineConfig {
 }
 
 /// Parameters that change how the node replans or publishes, not what it plans.
-pub const NODE_PARAMETERS: [&str; 4] = [
+pub const NODE_PARAMETERS: [&str; 5] = [
     "replan_threshold_m",
     "min_replan_interval_s",
     "frame_id",
     "replan_max_iterations",
+    "anytime",
 ];
 
 /// Parameters that fix the mission itself (its slots, its clock, where it starts): refused
@@ -72,6 +79,13 @@ pub fn mission_parameter_refusal(name: &str) -> String {
          to start a new mission with it"
     )
 }
+
+/// A lead is this many times a leg's expected solve time.
+const LEAD_MARGIN: f64 = 1.5;
+/// Longest lead, slots.
+const MAX_LEAD_SLOTS: u32 = 1000;
+/// Most slots a cold leg's anchor moves later to find a coarse grid.
+const MAX_ANCHOR_SHIFT: u32 = 4;
 
 /// Largest coordinate accepted from an input, m (anything larger is a unit or frame error).
 pub const MAX_COORDINATE_M: f64 = 1.0e6;
@@ -116,19 +130,23 @@ pub struct SolveRequest {
     pub warm: Option<Plan>,
     /// Mission slot index of the plan's slot 1.
     pub first_slot: u32,
+    /// The leg of the anytime sequence this solve is.
+    pub leg: Leg,
+    /// Why: the leg's label.
     pub trigger: String,
 }
 
 /// Runs a request (blocking; deterministic). A panic in the planner is caught and returned
 /// as an error, so the caller keeps flying the current plan.
 pub fn solve(req: &SolveRequest) -> Result<Box<PlanOutcome>, String> {
-    let run = || {
-        plan_mission_warm(
+    let run = || match req.leg.kind {
+        LegKind::Quick => plan_mission_quick(&req.scenario, &req.mission, &Silent),
+        LegKind::Cold | LegKind::Warm { .. } => plan_mission_warm(
             &req.scenario,
             &req.mission,
             Design::Proposed,
             req.warm.as_ref(),
-        )
+        ),
     };
     match std::panic::catch_unwind(std::panic::AssertUnwindSafe(run)) {
         Ok(result) => result.map(Box::new).map_err(|e| e.to_string()),
@@ -155,6 +173,8 @@ pub struct ActivePlan {
     pub solve_time_s: f64,
     pub trigger: String,
     pub status: String,
+    /// The leg that made it (`None` for the fallback).
+    pub leg: Option<Leg>,
 }
 
 /// One slot's setpoint.
@@ -251,9 +271,16 @@ pub struct Engine {
     diag: Diagnostics,
     /// Final velocity of the mission (v[N] of its first plan), for replans.
     final_velocity: Option<Vector2<f64>>,
-    /// Slots between a replan request and the slot its plan starts at: enough for the
-    /// solve to finish in time (grown after a late plan, from the last solve time).
-    lead_slots: u32,
+    /// The next leg of the anytime sequence in progress, asked for once the plan in force
+    /// (or waiting) takes over.
+    next_leg: Option<Leg>,
+    /// Seconds of solving per outer iteration on the mission's grid, from the last solve.
+    pace_s: f64,
+    /// Factor on the lead after late plans: doubled by each, reset by one on time.
+    late_factor: u32,
+    /// The plan in force when the solve in flight was asked for: its plan starts from that
+    /// plan's state, so it is stale once another (the fallback) has taken over.
+    in_flight_basis: Option<u32>,
 }
 
 impl Engine {
@@ -279,7 +306,10 @@ impl Engine {
                 ..Diagnostics::default()
             },
             final_velocity: None,
-            lead_slots: 1,
+            next_leg: None,
+            pace_s: 0.0,
+            late_factor: 1,
+            in_flight_basis: None,
         }
     }
 
@@ -332,15 +362,21 @@ impl Engine {
     /// Requests the start-up plan.
     pub fn start(&mut self, now_s: f64) -> Vec<Output> {
         let mission = Mission::from_scenario(&self.wanted);
-        let req = self.request(
-            now_s,
-            self.wanted.clone(),
-            mission,
-            None,
-            1,
-            "startup".into(),
-        );
+        let leg = self.first_leg("startup".into(), true);
+        let req = self.request(now_s, self.wanted.clone(), mission, None, 1, leg);
         vec![Output::SolveRequested(req)]
+    }
+
+    /// The first leg of a sequence for `reason` (`cold`: no plan to warm-start from).
+    fn first_leg(&self, reason: String, cold: bool) -> Leg {
+        let s = &self.wanted;
+        Leg::first(reason, cold, s.anytime, s.replan_max_iterations)
+    }
+
+    /// Whether another plan is on its way: a leg still to ask for, a solve in flight or a
+    /// plan waiting for its slot.
+    pub fn refining(&self) -> bool {
+        self.next_leg.is_some() || self.in_flight.is_some() || self.staged.is_some()
     }
 
     /// Current mission slot (1-based) at `now_s`, if the mission has started.
@@ -412,7 +448,85 @@ impl Engine {
         self.wanted = s;
         if changed && !NODE_PARAMETERS.contains(&name) {
             self.want_replan(format!("parameter {name}"));
+            self.fall_back_if_over_limits(name, out);
         }
+    }
+
+    /// After a set of `name`: if the plan in force breaks the wanted limits in a slot still
+    /// to fly, the fallback takes over at the next slot boundary (a plan waiting for its
+    /// slot, or a solve in flight, made for the old limits, is dropped).
+    fn fall_back_if_over_limits(&mut self, name: &str, out: &mut Vec<Output>) {
+        let next = self.last_setpoint_slot + 1;
+        let Some(cur) = self.current.as_ref() else {
+            return;
+        };
+        if self.complete || next > self.mission_slots {
+            return;
+        }
+        let from = next.saturating_sub(cur.first_slot) as usize;
+        let mut breaches: Vec<String> = fallback::limit_breaches_from(&self.wanted, &cur.plan, from)
+            .iter()
+            .map(|v| v.to_string())
+            .collect();
+        // The whole mission's transmit energy against the (new) average budgets.
+        let (source_j, relay_j) = self.committed_energy_j(self.mission_slots);
+        let mission_s = f64::from(self.mission_slots) * self.wanted.slot_s;
+        for (what, used_j, budget_w) in [
+            ("source", source_j, self.wanted.source_power_avg_w()),
+            ("relay", relay_j, self.wanted.relay_power_avg_w()),
+        ] {
+            if used_j > budget_w * mission_s * (1.0 + 1e-6) {
+                breaches.push(format!(
+                    "the mission's {what} energy {used_j:.6} J over its budget {:.6} J",
+                    budget_w * mission_s
+                ));
+            }
+        }
+        if breaches.is_empty() {
+            return;
+        }
+        let Some(fb) = self.fallback_at(next, name) else {
+            return;
+        };
+        let n = breaches.len();
+        let first = breaches.into_iter().next().unwrap_or_default();
+        out.push(Output::Log(
+            Level::Warn,
+            format!(
+                "parameter {name}: the plan in force breaks the new limits ({first}{}); \
+                 flying the fallback from slot {next} until a replan meets them",
+                if n > 1 {
+                    format!(", and {} more", n - 1)
+                } else {
+                    String::new()
+                }
+            ),
+        ));
+        self.diag.solver_status = fb.status.clone();
+        self.next_plan_id += 1;
+        self.next_leg = None;
+        self.staged = Some(fb);
+        out.push(Output::Diagnostics(self.diag.clone()));
+    }
+
+    /// The fallback taking over at mission slot `slot`, from the state the plan in force
+    /// has there, after a set of `name`.
+    fn fallback_at(&self, slot: u32, name: &str) -> Option<ActivePlan> {
+        let (q, v, buffer) = self.state_after(slot.checked_sub(1)?)?;
+        let remaining = self.mission_slots.checked_sub(slot - 1)? as usize;
+        let plan = fallback::fallback_plan(&self.wanted, q, v, remaining, buffer);
+        Some(ActivePlan {
+            plan_id: self.next_plan_id,
+            first_slot: slot,
+            evaluation: evaluate(&self.wanted, &plan),
+            plan,
+            scenario: self.wanted.clone(),
+            iterations: 0,
+            solve_time_s: 0.0,
+            trigger: format!("fallback: parameter {name}"),
+            status: format!("fallback: parameter {name} lowered a limit the plan broke"),
+            leg: None,
+        })
     }
 
     /// Counts and logs a refused input, and reports it on diagnostics at once.
@@ -499,7 +613,7 @@ impl Engine {
         mission: Mission,
         warm: Option<Plan>,
         first_slot: u32,
-        trigger: String,
+        leg: Leg,
     ) -> Box<SolveRequest> {
         let req = Box::new(SolveRequest {
             id: self.next_id,
@@ -507,10 +621,14 @@ impl Engine {
             mission,
             warm,
             first_slot,
-            trigger,
+            trigger: leg.label(),
+            leg,
         });
         self.next_id += 1;
-        self.last_request_s = now_s;
+        if req.leg.number == 1 {
+            self.last_request_s = now_s;
+        }
+        self.in_flight_basis = self.current.as_ref().map(|c| c.plan_id);
         self.in_flight = Some(req.clone());
         req
     }
@@ -531,28 +649,44 @@ impl Engine {
 
     fn maybe_request(&mut self, now_s: f64, out: &mut Vec<Output>) {
         // One plan at a time: wait while a solve runs or a finished plan waits for its slot.
-        if self.in_flight.is_some()
-            || self.staged.is_some()
-            || self.pending_trigger.is_none()
-            || self.complete
-        {
+        if self.in_flight.is_some() || self.staged.is_some() || self.complete {
             return;
         }
-        if now_s - self.last_request_s < self.config.min_replan_interval_s {
+        let (Some(cur_slot), Some(cur)) = (self.slot_at(now_s), self.current.as_ref()) else {
             return;
-        }
-        let (Some(cur_slot), Some(_)) = (self.slot_at(now_s), self.current.as_ref()) else {
+        };
+        // After the fallback there is no plan to warm-start from: the sequence starts cold.
+        let cold = cur.leg.is_none();
+        // A new trigger starts a new sequence (at most one per `min_replan_interval_s`);
+        // otherwise the sequence in progress goes on.
+        let leg = if let Some((reason, earlier)) = &self.pending_trigger {
+            if now_s - self.last_request_s < self.config.min_replan_interval_s {
+                return;
+            }
+            let reason = match earlier {
+                0 => reason.clone(),
+                n => format!("{reason} (and {n} earlier)"),
+            };
+            self.first_leg(reason, cold)
+        } else if let Some(leg) = &self.next_leg {
+            leg.clone()
+        } else {
             return;
         };
         // Replan from the end of slot k = current + lead - 1 over the remaining ones: the new
         // plan starts at slot k + 1, after the solve is expected to end. A lead longer than
         // what remains is shortened (the plan may then arrive late and be retried), rather
         // than no replan at all.
+        let lead = self.lead_slots(&leg);
         let most = self.mission_slots.saturating_sub(cur_slot + 1).max(1);
-        let k = cur_slot + self.lead_slots.min(most) - 1;
+        let mut k = cur_slot + lead.min(most) - 1;
+        if matches!(leg.kind, LegKind::Quick | LegKind::Cold) {
+            k = self.coarse_anchor(k);
+        }
         let remaining = self.mission_slots.saturating_sub(k);
+        self.pending_trigger = None;
+        self.next_leg = None;
         if remaining < 2 {
-            self.pending_trigger = None;
             out.push(Output::Log(
                 Level::Info,
                 "replan skipped: fewer than 2 slots remain".into(),
@@ -563,9 +697,7 @@ impl Engine {
             return;
         };
         let mut from_plan = true;
-        if let (Some((pos, vel)), Some(start), 1) =
-            (self.odometry, self.mission_start_s, self.lead_slots)
-        {
+        if let (Some((pos, vel)), Some(start), 1) = (self.odometry, self.mission_start_s, lead) {
             // Odometry extrapolated to the end of the current slot.
             let t_end = start + k as f64 * self.wanted.slot_s;
             q = pos + vel * (t_end - now_s).max(0.0);
@@ -575,7 +707,9 @@ impl Engine {
         let mut s = self.wanted.clone();
         s.horizon_s = remaining as f64 * s.slot_s;
         s.start_xy_m = q;
-        s.max_iterations = s.max_iterations.min(s.replan_max_iterations);
+        if let LegKind::Warm { cap } = leg.kind {
+            s.max_iterations = s.max_iterations.min(cap);
+        }
         // The remaining slots get what the mission's budgets leave after the flown slots and
         // those the current plan still flies before the new one starts.
         let (source_j, relay_j) = self.committed_energy_j(k);
@@ -590,20 +724,18 @@ impl Engine {
             start_xy_m: q,
             start_velocity_mps: Some(v),
             final_xy_m: s.final_xy_m,
-            final_velocity_mps: self.final_velocity,
+            // Within a speed limit lowered since the first plan fixed it.
+            final_velocity_mps: self.final_velocity.map(|v| {
+                let cap = s.v_max_mps / v.norm().max(1e-300);
+                v * cap.min(1.0)
+            }),
             initial_buffer_bits: buffer,
         };
-        let warm = if from_plan {
-            self.remainder_after(k)
-        } else {
-            None
+        let warm = match leg.kind {
+            LegKind::Warm { .. } if from_plan => self.remainder_after(k),
+            _ => None,
         };
-        let trigger = match self.pending_trigger.take() {
-            Some((t, 0)) => t,
-            Some((t, n)) => format!("{t} (and {n} earlier)"),
-            None => String::new(),
-        };
-        let req = self.request(now_s, s, mission, warm, k + 1, trigger);
+        let req = self.request(now_s, s, mission, warm, k + 1, leg);
         out.push(Output::Log(
             Level::Info,
             format!(
@@ -614,6 +746,30 @@ impl Engine {
             ),
         ));
         out.push(Output::SolveRequested(req));
+    }
+
+    /// Slots from a request to the slot its plan takes over at: 1.5 times the leg's
+    /// expected solve time at the last solve's pace (times the late factor), at least one.
+    fn lead_slots(&self, leg: &Leg) -> u32 {
+        let expected_s = self.pace_s * leg.expected_iterations() * f64::from(self.late_factor);
+        let slots = (LEAD_MARGIN * expected_s / self.wanted.slot_s).ceil();
+        if slots.is_finite() {
+            (slots as u32).clamp(1, MAX_LEAD_SLOTS)
+        } else {
+            MAX_LEAD_SLOTS
+        }
+    }
+
+    /// The anchor at or up to [`MAX_ANCHOR_SHIFT`] slots after `k` that leaves a remainder
+    /// with the coarsest multilevel grid, so a cold plan gets its coarse start.
+    fn coarse_anchor(&self, k: u32) -> u32 {
+        let factor = |k: u32| {
+            let left = self.mission_slots.saturating_sub(k) as usize;
+            crate::planner::coarse_factor(&self.wanted, left).unwrap_or(0)
+        };
+        let last = (k + MAX_ANCHOR_SHIFT).min(self.mission_slots.saturating_sub(2).max(k));
+        let best = (k..=last).map(factor).max().unwrap_or(0);
+        (k..=last).find(|&j| factor(j) == best).unwrap_or(k)
     }
 
     /// Source and relay energy, J, of the flown slots and of the current plan's slots up to
@@ -682,8 +838,10 @@ impl Engine {
         self.final_velocity = None;
         self.diag.flown = Ledger::default();
         self.pending_trigger = None;
+        self.next_leg = None;
         let mission = Mission::from_scenario(&s);
-        let req = self.request(now_s, s, mission, None, 1, "service: new mission".into());
+        let leg = self.first_leg("service: new mission".into(), true);
+        let req = self.request(now_s, s, mission, None, 1, leg);
         out.push(Output::SolveRequested(req));
     }
 
@@ -703,16 +861,23 @@ impl Engine {
             return;
         };
         self.diag.last_solve_time_s = solve_time_s;
-        // Lead for the next replan: the time of a replan at the last solve's pace per outer
-        // iteration, with a margin, in slots.
-        let dt = self.wanted.slot_s;
-        // A multilevel plan's work counts in iterations on the mission's grid.
+        let fallback_waits = self.staged.as_ref().is_some_and(|st| st.leg.is_none());
+        if fallback_waits || self.current.as_ref().map(|c| c.plan_id) != self.in_flight_basis {
+            out.push(Output::Log(
+                Level::Info,
+                format!(
+                    "plan for '{}' dropped: the fallback replaced the plan it started from",
+                    req.trigger
+                ),
+            ));
+            return;
+        }
+        // The pace for the next leads: time per outer iteration on the mission's grid (a
+        // multilevel plan's work counts in such iterations).
         let iterations = result
             .as_ref()
             .map_or(1.0, |o| o.equivalent_iterations.max(1.0));
-        let per_iteration_s = solve_time_s / iterations;
-        let expected_s = per_iteration_s * f64::from(self.wanted.replan_max_iterations);
-        self.lead_slots = ((1.5 * expected_s / dt).ceil() as u32).clamp(1, 1000);
+        self.pace_s = solve_time_s / iterations;
         let outcome = match result {
             Ok(o) => o,
             Err(e) => {
@@ -724,11 +889,14 @@ impl Engine {
                         req.trigger
                     ),
                 ));
+                self.retry_after_fallback();
                 return;
             }
         };
-        let violations =
+        let mut violations =
             validate_with(&req.scenario, &outcome.plan, req.mission.final_velocity_mps);
+        // A solve for limits since lowered is not flown either.
+        violations.extend(fallback::limit_breaches(&self.wanted, &outcome.plan));
         if !violations.is_empty() {
             self.diag.solver_status = "rejected: plan failed validation".into();
             let list: Vec<String> = violations.iter().take(5).map(|v| v.to_string()).collect();
@@ -740,9 +908,25 @@ impl Engine {
                     list.join("; ")
                 ),
             ));
+            self.retry_after_fallback();
             return;
         }
         self.diag.solver_status = "ok".into();
+        // The sequence goes on unless this leg converged.
+        let first = outcome.history.first().copied().unwrap_or(f64::NAN);
+        let last = outcome.evaluation.see_bits_per_joule;
+        let gain = (last - first) / first.abs().max(1e-300);
+        let gain = if gain.is_finite() { gain } else { f64::INFINITY };
+        self.next_leg = if self.wanted.anytime {
+            req.leg.next(
+                outcome.iterations,
+                gain,
+                self.wanted.tolerance,
+                self.wanted.replan_max_iterations,
+            )
+        } else {
+            None
+        };
         let active = ActivePlan {
             plan_id: self.next_plan_id,
             first_slot: req.first_slot,
@@ -753,6 +937,7 @@ impl Engine {
             solve_time_s,
             trigger: req.trigger.clone(),
             status: "ok".into(),
+            leg: Some(req.leg.clone()),
         };
         self.next_plan_id += 1;
         if self.mission_start_s.is_none() {
@@ -762,6 +947,16 @@ impl Engine {
             self.publish(active, out);
         } else {
             self.staged = Some(active);
+        }
+    }
+
+    /// While the fallback flies, a failed replan is tried again (cold, after the minimum
+    /// interval): the fallback's slowing down may have made the new limits reachable.
+    fn retry_after_fallback(&mut self) {
+        self.next_leg = None;
+        if self.current.as_ref().is_some_and(|c| c.leg.is_none()) && !self.complete {
+            self.pending_trigger
+                .get_or_insert_with(|| ("retry after the fallback".into(), 0));
         }
     }
 
@@ -805,11 +1000,19 @@ impl Engine {
             return;
         }
         if let Some(st) = self.staged.take() {
-            if st.first_slot == k {
+            if st.leg.is_none() && st.first_slot < k {
+                // A fallback the door ticked past: from the slot that begins now.
+                let name = st.trigger.trim_start_matches("fallback: parameter ").to_string();
+                if let Some(fb) = self.fallback_at(k, &name) {
+                    self.next_plan_id += 1;
+                    self.publish(fb, out);
+                }
+            } else if st.first_slot == k {
+                self.late_factor = 1;
                 self.publish(st, out);
             } else if st.first_slot < k {
                 self.diag.solver_status = "replan arrived late".into();
-                self.lead_slots = (self.lead_slots * 2).min(1000);
+                self.late_factor = (self.late_factor * 2).min(MAX_LEAD_SLOTS);
                 out.push(Output::Log(
                     Level::Warn,
                     format!(
@@ -817,7 +1020,8 @@ impl Engine {
                         st.trigger, st.first_slot
                     ),
                 ));
-                self.want_replan(st.trigger);
+                // The same leg again, with a longer lead (a new trigger takes precedence).
+                self.next_leg = st.leg;
             } else {
                 self.staged = Some(st);
             }

@@ -78,6 +78,9 @@ pub struct Scenario {
     /// Node: outer-iteration cap of a replan (warm-started from the plan being flown), which
     /// bounds the replan latency.
     pub replan_max_iterations: u32,
+    /// Node: plan anytime: a quick plan within a slot of start-up and of each replan
+    /// trigger, then improved plans in legs of growing iteration caps until one converges.
+    pub anytime: bool,
 }
 
 /// dBm to W.
@@ -130,6 +133,7 @@ impl Scenario {
             min_replan_interval_s: 5.0,
             frame_id: "map".to_string(),
             replan_max_iterations: 5,
+            anytime: true,
         }
     }
 

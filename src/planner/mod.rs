@@ -260,8 +260,6 @@ fn multilevel_plan(
     base: &algorithm::RunOptions,
     obs: &dyn Observer,
 ) -> Result<Finished, PlanError> {
-    use rayon::prelude::*;
-    let (cs, cm) = multilevel::coarsen(ctx.scenario, &ctx.mission, f);
     // The fine grid finishes the job: the coarse runs stop at a looser gain.
     let cbase = algorithm::RunOptions {
         tolerance: base.tolerance * COARSE_TOLERANCE_FACTOR,
@@ -275,16 +273,31 @@ fn multilevel_plan(
     // The paper-step chain finds other basins but is slow (T = 300 s: 17 s instead of 4 s in
     // all): only with `multi_start`, the option that trades time for quality.
     let n_models = if ctx.scenario.multi_start { 3 } else { 2 };
+    multilevel_runs(ctx, f, design, (&cbase, &fbase), n_models, obs)
+}
+
+/// The chains of a multilevel plan with the first `n_models` coarse models, their coarse runs
+/// going as `cbase` says and the fine one as `fbase`; the best finished plan is kept.
+fn multilevel_runs(
+    ctx: &Context,
+    f: usize,
+    design: Design,
+    (cbase, fbase): (&algorithm::RunOptions, &algorithm::RunOptions),
+    n_models: usize,
+    obs: &dyn Observer,
+) -> Result<Finished, PlanError> {
+    use rayon::prelude::*;
+    let (cs, cm) = multilevel::coarsen(ctx.scenario, &ctx.mission, f);
     let coarse = Coarse {
         scenario: &cs,
         mission: &cm,
         factor: f,
         design,
-        options: &cbase,
+        options: cbase,
     };
     let results: Vec<(String, Result<Finished, PlanError>)> = COARSE_MODELS[..n_models]
         .par_iter()
-        .map(|&model| (model.0.to_string(), chain(ctx, &coarse, model, &fbase, obs)))
+        .map(|&model| (model.0.to_string(), chain(ctx, &coarse, model, fbase, obs)))
         .collect();
     best_of(results)
 }
@@ -385,6 +398,66 @@ pub fn plan_mission_observed(
         slot_iterations,
     } = finished;
     finish(s, &ctx, mission, design, start, run, slot_iterations)
+}
+
+/// Outer iterations of a quick plan's coarse runs.
+const QUICK_COARSE_ITERATIONS: u32 = 3;
+
+/// A quick valid plan of the proposed design, the first of an anytime sequence: a few outer
+/// iterations on the coarse grid of a multilevel plan, carried to the mission's grid and
+/// repaired there (about a tenth of a full plan's SEE gap for a twentieth of its time); one
+/// outer iteration on the mission's grid when no coarse grid fits (or with
+/// `joint_step: false`, which keeps to one grid).
+pub fn plan_mission_quick(
+    s: &Scenario,
+    mission: &Mission,
+    obs: &dyn Observer,
+) -> Result<PlanOutcome, PlanError> {
+    let ctx = Context::new(s, mission.clone());
+    let design = Design::Proposed;
+    let base = run_options(s, design);
+    let coarse = s
+        .joint_step
+        .then(|| multilevel::factor(s, mission))
+        .flatten();
+    let multilevel = coarse.and_then(|f| {
+        let cbase = algorithm::RunOptions {
+            max_iterations: QUICK_COARSE_ITERATIONS.min(s.max_iterations),
+            tolerance: base.tolerance * COARSE_TOLERANCE_FACTOR,
+            ..base.clone()
+        };
+        let fbase = algorithm::RunOptions {
+            max_iterations: 0,
+            ..base.clone()
+        };
+        multilevel_runs(&ctx, f, design, (&cbase, &fbase), 2, obs).ok()
+    });
+    let finished = match multilevel {
+        Some(done) => done,
+        None => {
+            let one = algorithm::RunOptions {
+                max_iterations: 1,
+                ..base.clone()
+            };
+            let starts = starts_with_step(&ctx, design, base.step, obs)?;
+            run_starts(&ctx, starts.into_iter().take(1).collect(), &one, "", obs)?
+        }
+    };
+    let Finished {
+        name: start,
+        run,
+        slot_iterations,
+    } = finished;
+    finish(s, &ctx, mission, design, start, run, slot_iterations)
+}
+
+/// The number of slots per coarse slot a cold plan of `slots` slots would use, if any.
+pub fn coarse_factor(s: &Scenario, slots: usize) -> Option<usize> {
+    let mission = Mission {
+        slots,
+        ..Mission::from_scenario(s)
+    };
+    multilevel::factor(s, &mission)
 }
 
 /// The usual starts on `ctx`'s grid, each with `step`.

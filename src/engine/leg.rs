@@ -1,0 +1,136 @@
+//! Anytime planning in legs: a quick plan first, then better ones, each a solve of its own
+//! from the slot boundary it will take over at.
+//!
+//! A plan can only take over at the slot its first state belongs to, so improvement comes in
+//! legs, each planned from the state the plan in force will have at its anchor slot and
+//! warm-started from that plan. The legs' caps grow (1, 2, 4, ... outer iterations, at most
+//! `replan_max_iterations`) so the first is ready within a slot and later ones climb further;
+//! the sequence ends with the first leg that converges. At start-up the first leg is a quick
+//! cold plan ([`crate::planner::plan_mission_quick`]) and the second a full cold one (the
+//! multilevel plan), anchored far enough ahead for it to finish.
+
+/// How a leg's solve runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LegKind {
+    /// A quick cold plan (start-up, new mission, after a fallback).
+    Quick,
+    /// A full cold plan from the usual starts.
+    Cold,
+    /// A warm start from the plan in force, capped at this many outer iterations.
+    Warm { cap: u32 },
+}
+
+/// One leg of an anytime sequence.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Leg {
+    pub kind: LegKind,
+    /// 1 for the sequence's first plan.
+    pub number: u32,
+    /// Why the sequence runs (`startup`, `eavesdroppers moved 212.4 m`, ...).
+    pub reason: String,
+}
+
+/// Outer iterations a full cold plan is expected to cost, on the mission's grid (coarse
+/// iterations counted by their share of slots): T = 300 s measured 17, with a margin.
+pub const COLD_EXPECTED_ITERATIONS: f64 = 25.0;
+
+impl Leg {
+    /// The first leg for `reason`: quick and cold when `cold`, else warm with one outer
+    /// iteration (`anytime`) or `replan_max_iterations` (a single replan).
+    pub fn first(reason: String, cold: bool, anytime: bool, replan_max_iterations: u32) -> Self {
+        let kind = match (cold, anytime) {
+            (true, true) => LegKind::Quick,
+            (true, false) => LegKind::Cold,
+            (false, true) => LegKind::Warm { cap: 1 },
+            (false, false) => LegKind::Warm {
+                cap: replan_max_iterations,
+            },
+        };
+        Leg {
+            kind,
+            number: 1,
+            reason,
+        }
+    }
+
+    /// The text a plan carries as its `trigger`.
+    pub fn label(&self) -> String {
+        if self.number <= 1 {
+            self.reason.clone()
+        } else {
+            format!("{}, leg {}", self.reason, self.number)
+        }
+    }
+
+    /// Outer iterations the leg is expected to cost on the mission's grid, for its lead.
+    pub fn expected_iterations(&self) -> f64 {
+        match self.kind {
+            LegKind::Quick => 1.0,
+            LegKind::Cold => COLD_EXPECTED_ITERATIONS,
+            LegKind::Warm { cap } => f64::from(cap),
+        }
+    }
+
+    /// The leg after this one, whose plan (of `iterations` outer iterations, `gain` relative
+    /// SEE gain over its start) took over; `None` when this one converged.
+    pub fn next(
+        &self,
+        iterations: u32,
+        gain: f64,
+        tolerance: f64,
+        replan_max_iterations: u32,
+    ) -> Option<Leg> {
+        let kind = match self.kind {
+            LegKind::Quick => LegKind::Cold,
+            LegKind::Cold => return None,
+            LegKind::Warm { cap } => {
+                if iterations < cap || gain < tolerance {
+                    return None;
+                }
+                LegKind::Warm {
+                    cap: (cap * 2).min(replan_max_iterations.max(1)),
+                }
+            }
+        };
+        Some(Leg {
+            kind,
+            number: self.number + 1,
+            reason: self.reason.clone(),
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn caps_grow_to_the_replan_cap_and_stop_on_convergence() {
+        let mut leg = Leg::first("x".into(), false, true, 5);
+        let mut caps = vec![];
+        while let LegKind::Warm { cap } = leg.kind {
+            caps.push(cap);
+            if caps.len() == 5 {
+                break;
+            }
+            leg = leg.next(cap, 1e-3, 1e-5, 5).unwrap();
+        }
+        assert_eq!(caps, vec![1, 2, 4, 5, 5]);
+        assert_eq!(leg.label(), "x, leg 5");
+        // Fewer iterations than the cap, or too little gain: converged.
+        assert_eq!(leg.next(3, 1e-3, 1e-5, 5), None);
+        assert_eq!(leg.next(5, 1e-6, 1e-5, 5), None);
+        // Start-up: quick, then cold, then done.
+        let q = Leg::first("startup".into(), true, true, 5);
+        assert_eq!(q.kind, LegKind::Quick);
+        let c = q.next(1, 0.0, 1e-5, 5).unwrap();
+        assert_eq!((c.kind, c.label().as_str()), (LegKind::Cold, "startup, leg 2"));
+        assert_eq!(c.next(17, 1e-3, 1e-5, 5), None);
+        // Without anytime: one replan.
+        assert_eq!(
+            Leg::first("y".into(), false, false, 5).kind,
+            LegKind::Warm { cap: 5 }
+        );
+        assert_eq!(Leg::first("y".into(), true, false, 5).kind, LegKind::Cold);
+    }
+}
