@@ -1,5 +1,6 @@
 //! Subcommands of the `relay_planner` binary.
 
+use nalgebra::Vector2;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -233,6 +234,11 @@ struct BenchArgs {
     /// Scenarios planned at once with --scenarios (times are then per busy core).
     #[arg(long, default_value_t = 1)]
     jobs: usize,
+    /// Instead of the figures above: the anytime curve at T = 300 s, the SEE of each plan
+    /// the engine publishes against the time since start-up and since an eavesdropper
+    /// moved 100 m at 60 s (measured solve times on a simulated mission clock).
+    #[arg(long)]
+    anytime: bool,
 }
 
 /// Errors of the command line.
@@ -602,6 +608,10 @@ fn cmd_bench(a: BenchArgs) -> Result<(), CliError> {
     if let Some(dir) = &a.scenarios {
         return bench_scenarios(dir, a.jobs);
     }
+    if a.anytime {
+        bench_anytime();
+        return Ok(());
+    }
     let repeats = a.repeats.max(1);
     outln!("cold plans (proposed design, converged to tolerance), median of {repeats}:");
     outln!(
@@ -701,6 +711,57 @@ fn bench_scaling(horizons: &[f64]) -> Result<(), CliError> {
 
 /// A warm replan at T = 300 s after the eavesdropper moves 100 m, against a cold plan of
 /// the same remaining mission.
+/// The anytime curve (module `bench::anytime`), and the same mission planned once per
+/// trigger (`anytime: false`) for comparison.
+fn bench_anytime() {
+    let move_at_s = 60.0;
+    for anytime in [true, false] {
+        let mut s = Scenario::paper();
+        s.anytime = anytime;
+        let moved: Vec<Vector2<f64>> = s
+            .eavesdroppers_xy_m
+            .iter()
+            .map(|e| e + Vector2::new(100.0, 0.0))
+            .collect();
+        outln!(
+            "{} (T = {} s; start-up, then the eavesdropper moved 100 m at {move_at_s} s of the \
+             mission; each plan taking over at a slot boundary):",
+            if anytime {
+                "anytime plans"
+            } else {
+                "\none plan per trigger (anytime: false)"
+            },
+            s.horizon_s
+        );
+        outln!(
+            "{:>20} {:>10} {:>6} {:>5} {:>6} {:>14} {:>16}",
+            "trigger",
+            "after (s)",
+            "plan",
+            "leg",
+            "slot",
+            "plan kbit/J",
+            "mission kbit/J"
+        );
+        for p in crate::bench::anytime::anytime_curve(&s, move_at_s, moved) {
+            outln!(
+                "{:>20} {:>10.3} {:>6} {:>5} {:>6} {:>14.3} {:>16.3}",
+                p.trigger,
+                p.since_trigger_s,
+                p.plan_id,
+                p.leg,
+                p.first_slot,
+                p.plan_see_bits_per_joule / 1e3,
+                p.mission_see_bits_per_joule / 1e3
+            );
+        }
+    }
+    outln!(
+        "\n'after': from the trigger to the plan taking over; 'mission': SEE of the whole \
+         mission if that plan flies to the end (the flown slots and the plan's)."
+    );
+}
+
 fn bench_replan(iterations: Option<u32>) -> Result<(), CliError> {
     let s = Scenario::paper();
     let cap = iterations.unwrap_or(s.replan_max_iterations).max(1);

@@ -362,7 +362,10 @@ fn unknown_topics_are_skipped_and_remaps_apply() {
     assert_eq!(summary.read.get(EAVESDROPPERS), Some(&2));
     assert_eq!(summary.skipped.get("/chatter"), Some(&1));
     // The start-up legs only: the one eavesdropper message did not move it.
-    assert!(summary.plans.iter().all(|p| p.trigger.starts_with("startup")));
+    assert!(summary
+        .plans
+        .iter()
+        .all(|p| p.trigger.starts_with("startup")));
     assert!(summary.mission_complete);
     // Without /clock the log time is the clock: the mission starts at the first message.
     let ps = plans(&dir.path().join("out"));
@@ -460,7 +463,10 @@ fn static_positions_never_replan() {
     let summary = run(&input, &dir.path().join("out")).unwrap();
     assert_eq!(summary.input_messages(), 3 * 501);
     assert!(
-        summary.plans.iter().all(|p| p.trigger.starts_with("startup")),
+        summary
+            .plans
+            .iter()
+            .all(|p| p.trigger.starts_with("startup")),
         "{summary}"
     );
     assert!(summary.mission_complete);

@@ -46,20 +46,7 @@ fn drive(engine: &mut Engine, now: f64, input: Input) -> Vec<Output> {
 }
 
 fn start(engine: &mut Engine) -> Vec<Output> {
-    let mut out = engine.start(0.0);
-    let Some(Output::SolveRequested(req)) = out.first().cloned() else {
-        panic!("no start-up request")
-    };
-    let result = relay_planner::engine::solve(&req);
-    out.extend(engine.handle(
-        0.0,
-        Input::SolveFinished {
-            id: req.id,
-            result,
-            solve_time_s: 0.5,
-        },
-    ));
-    out
+    start_anytime(engine)
 }
 
 fn plans(out: &[Output]) -> Vec<&relay_planner::engine::ActivePlan> {
@@ -403,7 +390,17 @@ fn fly_with_a_walking_eavesdropper(s: Scenario) -> (Vec<relay_planner::engine::S
 
 #[test]
 fn flown_averages_keep_the_budgets_over_many_replans() {
-    let s = short();
+    flown_averages_keep_the_budgets(short());
+}
+
+#[test]
+fn flown_averages_keep_the_budgets_over_many_anytime_legs() {
+    let mut s = short();
+    s.anytime = true;
+    flown_averages_keep_the_budgets(s);
+}
+
+fn flown_averages_keep_the_budgets(s: Scenario) {
     let (sent, e) = fly_with_a_walking_eavesdropper(s.clone());
     assert!(e.is_complete());
     let n = s.slots();
@@ -722,7 +719,12 @@ fn anytime_startup_flies_a_quick_plan_at_once_then_better_legs_until_one_converg
         let leg = plan.leg.as_ref().expect("a planned leg");
         assert_eq!(leg.number as usize, i + 1);
         assert!(
-            validate_with(&plan.scenario, &plan.plan, (i > 0).then(|| *plan.plan.velocity_mps.last().unwrap())).is_empty(),
+            validate_with(
+                &plan.scenario,
+                &plan.plan,
+                (i > 0).then(|| *plan.plan.velocity_mps.last().unwrap())
+            )
+            .is_empty(),
             "leg {} invalid",
             i + 1
         );
@@ -754,21 +756,104 @@ fn anytime_replans_fly_a_one_iteration_plan_from_the_next_slot_then_legs() {
     // Solves report 0.5 s (one outer iteration's worth): the cold leg is asked for some
     // 20 slots ahead, and the sequence has ended by slot 31.
     fly(&mut e, 0, 30);
-    assert!(!e.refining(), "the start-up sequence has converged by slot 31");
+    assert!(
+        !e.refining(),
+        "the start-up sequence has converged by slot 31"
+    );
     let moved = vec![Vector2::new(100.0, 100.0)];
     let mut out = drive(&mut e, 30.3, Input::Eavesdroppers(moved));
     let reqs = requests(&out);
     assert_eq!(reqs.len(), 1);
-    assert_eq!(reqs[0].leg.kind, relay_planner::engine::LegKind::Warm { cap: 1 });
+    assert_eq!(
+        reqs[0].leg.kind,
+        relay_planner::engine::LegKind::Warm { cap: 1 }
+    );
     out.extend(fly(&mut e, 31, 59));
     let p = plans(&out);
     // Within one slot boundary of the trigger: slot 32 starts at 31 s.
     assert_eq!(p[0].first_slot, 32);
-    assert!(p[0].trigger.starts_with("eavesdroppers moved"), "{}", p[0].trigger);
+    assert!(
+        p[0].trigger.starts_with("eavesdroppers moved"),
+        "{}",
+        p[0].trigger
+    );
     assert!(p.len() >= 2, "legs follow: {p:?}");
     for (i, plan) in p.iter().enumerate() {
         assert_eq!(plan.leg.as_ref().unwrap().number as usize, i + 1);
         assert!(plan.first_slot > p[0].first_slot || i == 0);
     }
     assert!(!e.refining());
+}
+
+#[test]
+fn a_newer_trigger_stops_a_refining_leg_and_starts_its_own_sequence() {
+    let mut e = Engine::new(anytime(), replanning());
+    let out = e.start(0.0);
+    let quick = requests(&out)[0].clone();
+    let result = relay_planner::engine::solve(&quick);
+    let out = e.handle(
+        0.0,
+        Input::SolveFinished {
+            id: quick.id,
+            result,
+            solve_time_s: 0.1,
+        },
+    );
+    // The quick plan flies; the coarse leg is in flight (not run here).
+    let coarse = requests(&out)[0].clone();
+    assert_eq!(coarse.leg.number, 2);
+    let out = e.handle(0.4, Input::Eavesdroppers(vec![Vector2::new(100.0, 100.0)]));
+    assert!(
+        out.iter()
+            .any(|o| matches!(o, Output::CancelSolve(id) if *id == coarse.id)),
+        "{out:?}"
+    );
+    assert!(requests(&out).is_empty(), "one solve at a time");
+    // The stopped solve reports back; its result is dropped and the new sequence starts.
+    let stopped = relay_planner::engine::solve(&coarse);
+    let out = e.handle(
+        0.5,
+        Input::SolveFinished {
+            id: coarse.id,
+            result: stopped,
+            solve_time_s: 0.1,
+        },
+    );
+    assert!(plans(&out).is_empty());
+    let r = requests(&out);
+    assert_eq!(r.len(), 1, "{out:?}");
+    assert!(
+        r[0].trigger.starts_with("eavesdroppers moved"),
+        "{}",
+        r[0].trigger
+    );
+    assert_eq!(
+        r[0].leg.kind,
+        relay_planner::engine::LegKind::Warm { cap: 1 }
+    );
+    // A sequence's first leg is never stopped.
+    let out = e.handle(0.6, Input::Eavesdroppers(vec![Vector2::new(300.0, 300.0)]));
+    assert!(!out.iter().any(|o| matches!(o, Output::CancelSolve(_))));
+}
+
+#[test]
+fn a_stop_request_cuts_a_solve_short_with_its_best_plan_so_far() {
+    use relay_planner::planner::Observer;
+    struct StopAfter(std::sync::atomic::AtomicU32);
+    impl Observer for StopAfter {
+        fn stop_requested(&self) -> bool {
+            self.0.fetch_add(1, std::sync::atomic::Ordering::Relaxed) >= 2
+        }
+    }
+    let mut e = Engine::new(short(), replanning());
+    let req = requests(&e.start(0.0))[0].clone();
+    let full = relay_planner::engine::solve(&req).unwrap();
+    let cut = relay_planner::engine::solve_observed(&req, &StopAfter(0.into())).unwrap();
+    assert!(
+        cut.iterations < full.iterations,
+        "{} vs {}",
+        cut.iterations,
+        full.iterations
+    );
+    assert!(validate_with(&req.scenario, &cut.plan, None).is_empty());
 }

@@ -150,7 +150,11 @@ mod tests {
                 - (p.position_m[n] + p.velocity_mps[n] + p.acceleration_mps2[n] * 0.5);
             assert!(dq.norm() < 1e-9);
         }
-        assert!(p.source_power_w.iter().chain(&p.relay_power_w).all(|&w| w == 0.0));
+        assert!(p
+            .source_power_w
+            .iter()
+            .chain(&p.relay_power_w)
+            .all(|&w| w == 0.0));
         // It ends circling the final point.
         let d = (p.position_m[200] - s.final_xy_m).norm();
         assert!(d < 200.0, "{d} m from the final point");

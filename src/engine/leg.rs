@@ -5,16 +5,21 @@
 //! legs, each planned from the state the plan in force will have at its anchor slot and
 //! warm-started from that plan. The legs' caps grow (1, 2, 4, ... outer iterations, at most
 //! `replan_max_iterations`) so the first is ready within a slot and later ones climb further;
-//! the sequence ends with the first leg that converges. At start-up the first leg is a quick
-//! cold plan ([`crate::planner::plan_mission_quick`]) and the second a full cold one (the
-//! multilevel plan), anchored far enough ahead for it to finish.
+//! the sequence ends with the first leg that converges or gains less than
+//! [`LEG_MIN_GAIN_PER_ITERATION`] per outer iteration.
+//! At start-up (and after the fallback) the first leg is a quick cold plan (a few coarse-grid
+//! iterations carried to the mission's grid, [`crate::planner::plan_mission_capped`]) and
+//! the second the coarse grid's whole climb with [`COARSE_LEG_FINE_ITERATIONS`] on the
+//! mission's grid; warm legs finish the job.
 
 /// How a leg's solve runs.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum LegKind {
-    /// A quick cold plan (start-up, new mission, after a fallback).
+    /// A quick cold plan: [`QUICK_COARSE_ITERATIONS`] on the coarse grid, none after.
     Quick,
-    /// A full cold plan from the usual starts.
+    /// The coarse grid's climb, then [`COARSE_LEG_FINE_ITERATIONS`] on the mission's grid.
+    Coarse,
+    /// A full cold plan (without `anytime`).
     Cold,
     /// A warm start from the plan in force, capped at this many outer iterations.
     Warm { cap: u32 },
@@ -33,6 +38,17 @@ pub struct Leg {
 /// Outer iterations a full cold plan is expected to cost, on the mission's grid (coarse
 /// iterations counted by their share of slots): T = 300 s measured 17, with a margin.
 pub const COLD_EXPECTED_ITERATIONS: f64 = 25.0;
+/// Coarse-grid outer iterations of the quick plan.
+pub const QUICK_COARSE_ITERATIONS: u32 = 3;
+/// Mission-grid outer iterations after the coarse climb of the second start-up leg.
+pub const COARSE_LEG_FINE_ITERATIONS: u32 = 5;
+/// What the coarse leg is expected to cost, in outer iterations on the mission's grid: the
+/// coarse climb (T = 300 s: 18 iterations of a fifth of the slots, two chains on two cores)
+/// and the fine ones, with a margin.
+pub const COARSE_EXPECTED_ITERATIONS: f64 = 12.0;
+/// A leg gaining less SEE than this per outer iteration (relative, over its own start) ends
+/// the sequence: ten times the planner's default tolerance, since each leg is a replan.
+pub const LEG_MIN_GAIN_PER_ITERATION: f64 = 1e-4;
 
 impl Leg {
     /// The first leg for `reason`: quick and cold when `cold`, else warm with one outer
@@ -66,31 +82,32 @@ impl Leg {
     pub fn expected_iterations(&self) -> f64 {
         match self.kind {
             LegKind::Quick => 1.0,
+            LegKind::Coarse => COARSE_EXPECTED_ITERATIONS,
             LegKind::Cold => COLD_EXPECTED_ITERATIONS,
             LegKind::Warm { cap } => f64::from(cap),
         }
     }
 
-    /// The leg after this one, whose plan (of `iterations` outer iterations, `gain` relative
-    /// SEE gain over its start) took over; `None` when this one converged.
-    pub fn next(
-        &self,
-        iterations: u32,
-        gain: f64,
-        tolerance: f64,
-        replan_max_iterations: u32,
-    ) -> Option<Leg> {
+    /// The leg after this one, whose plan (of `iterations` outer iterations on the
+    /// mission's grid, `gain` relative SEE gain over its start) took over; `None` when this
+    /// one converged or gained too little.
+    pub fn next(&self, iterations: u32, gain: f64, replan_max_iterations: u32) -> Option<Leg> {
+        let grow = |cap: u32| LegKind::Warm {
+            cap: (cap * 2).min(replan_max_iterations.max(1)),
+        };
         let kind = match self.kind {
-            LegKind::Quick => LegKind::Cold,
+            LegKind::Quick => LegKind::Coarse,
             LegKind::Cold => return None,
-            LegKind::Warm { cap } => {
-                if iterations < cap || gain < tolerance {
-                    return None;
-                }
-                LegKind::Warm {
-                    cap: (cap * 2).min(replan_max_iterations.max(1)),
-                }
+            // The coarse climb's gain is over its own cold start: only convergence ends it.
+            LegKind::Coarse if iterations < COARSE_LEG_FINE_ITERATIONS => return None,
+            LegKind::Coarse => grow(COARSE_LEG_FINE_ITERATIONS.max(1)),
+            LegKind::Warm { cap }
+                if iterations < cap
+                    || gain < LEG_MIN_GAIN_PER_ITERATION * f64::from(iterations) =>
+            {
+                return None
             }
+            LegKind::Warm { cap } => grow(cap),
         };
         Some(Leg {
             kind,
@@ -113,19 +130,23 @@ mod tests {
             if caps.len() == 5 {
                 break;
             }
-            leg = leg.next(cap, 1e-3, 1e-5, 5).unwrap();
+            leg = leg.next(cap, 1e-2, 5).unwrap();
         }
         assert_eq!(caps, vec![1, 2, 4, 5, 5]);
         assert_eq!(leg.label(), "x, leg 5");
         // Fewer iterations than the cap, or too little gain: converged.
-        assert_eq!(leg.next(3, 1e-3, 1e-5, 5), None);
-        assert_eq!(leg.next(5, 1e-6, 1e-5, 5), None);
-        // Start-up: quick, then cold, then done.
+        assert_eq!(leg.next(3, 1e-2, 5), None);
+        assert_eq!(leg.next(5, 4.0 * LEG_MIN_GAIN_PER_ITERATION, 5), None);
+        // Start-up: quick, then the coarse climb, then warm legs.
         let q = Leg::first("startup".into(), true, true, 5);
         assert_eq!(q.kind, LegKind::Quick);
-        let c = q.next(1, 0.0, 1e-5, 5).unwrap();
-        assert_eq!((c.kind, c.label().as_str()), (LegKind::Cold, "startup, leg 2"));
-        assert_eq!(c.next(17, 1e-3, 1e-5, 5), None);
+        let c = q.next(0, 0.0, 5).unwrap();
+        assert_eq!(
+            (c.kind, c.label().as_str()),
+            (LegKind::Coarse, "startup, leg 2")
+        );
+        assert_eq!(c.next(2, 0.0, 5).unwrap().kind, LegKind::Warm { cap: 4 });
+        assert_eq!(c.next(1, 0.5, 5), None);
         // Without anytime: one replan.
         assert_eq!(
             Leg::first("y".into(), false, false, 5).kind,

@@ -31,7 +31,9 @@ pub use leg::{Leg, LegKind};
 use crate::model::scenario::w_to_dbm;
 use crate::model::validate::validate_with;
 use crate::model::{evaluate, Evaluation, Plan, Scenario};
-use crate::planner::{plan_mission_quick, plan_mission_warm, Design, Mission, PlanOutcome, Silent};
+use crate::planner::{
+    plan_mission_capped, plan_mission_observed, Design, Mission, Observer, PlanOutcome, Silent,
+};
 
 /// Replanning settings (node parameters beside the scenario's).
 #[derive(Debug, Clone, PartialEq)]
@@ -139,14 +141,20 @@ pub struct SolveRequest {
 /// Runs a request (blocking; deterministic). A panic in the planner is caught and returned
 /// as an error, so the caller keeps flying the current plan.
 pub fn solve(req: &SolveRequest) -> Result<Box<PlanOutcome>, String> {
+    solve_observed(req, &Silent)
+}
+
+/// As [`solve`], watched by `obs`, which may stop it ([`Output::CancelSolve`]).
+pub fn solve_observed(req: &SolveRequest, obs: &dyn Observer) -> Result<Box<PlanOutcome>, String> {
+    let (s, m) = (&req.scenario, &req.mission);
     let run = || match req.leg.kind {
-        LegKind::Quick => plan_mission_quick(&req.scenario, &req.mission, &Silent),
-        LegKind::Cold | LegKind::Warm { .. } => plan_mission_warm(
-            &req.scenario,
-            &req.mission,
-            Design::Proposed,
-            req.warm.as_ref(),
-        ),
+        LegKind::Quick => plan_mission_capped(s, m, leg::QUICK_COARSE_ITERATIONS, 0, obs),
+        LegKind::Coarse => {
+            plan_mission_capped(s, m, s.max_iterations, leg::COARSE_LEG_FINE_ITERATIONS, obs)
+        }
+        LegKind::Cold | LegKind::Warm { .. } => {
+            plan_mission_observed(s, m, Design::Proposed, req.warm.as_ref(), obs)
+        }
     };
     match std::panic::catch_unwind(std::panic::AssertUnwindSafe(run)) {
         Ok(result) => result.map(Box::new).map_err(|e| e.to_string()),
@@ -241,6 +249,10 @@ pub enum Output {
     Setpoint(Setpoint),
     /// Run this solve and report back with [`Input::SolveFinished`].
     SolveRequested(Box<SolveRequest>),
+    /// Stop this solve at its next outer iteration (a newer trigger supersedes it) and
+    /// report back as usual; the engine drops its result. A door that runs solves inline
+    /// (the replay) has nothing to stop.
+    CancelSolve(u64),
     /// The last slot has ended.
     MissionComplete,
     /// Log a line.
@@ -281,6 +293,8 @@ pub struct Engine {
     /// The plan in force when the solve in flight was asked for: its plan starts from that
     /// plan's state, so it is stale once another (the fallback) has taken over.
     in_flight_basis: Option<u32>,
+    /// The solve in flight asked to stop (its result is dropped).
+    cancelled: Option<u64>,
 }
 
 impl Engine {
@@ -310,6 +324,7 @@ impl Engine {
             pace_s: 0.0,
             late_factor: 1,
             in_flight_basis: None,
+            cancelled: None,
         }
     }
 
@@ -419,8 +434,26 @@ impl Engine {
             } => self.solve_finished(now_s, id, result, solve_time_s, &mut out),
         }
         self.tick(now_s, &mut out);
+        self.maybe_cancel(now_s, &mut out);
         self.maybe_request(now_s, &mut out);
         out
+    }
+
+    /// A new trigger, due now, supersedes a refining leg in flight: it is stopped, so the
+    /// new sequence starts within an outer iteration. A sequence's first leg (quick, or one
+    /// outer iteration) is never stopped, so a stream of triggers cannot starve the plan.
+    fn maybe_cancel(&mut self, now_s: f64, out: &mut Vec<Output>) {
+        let Some(req) = &self.in_flight else { return };
+        let due = self.pending_trigger.is_some()
+            && now_s - self.last_request_s >= self.config.min_replan_interval_s;
+        if due && req.leg.number > 1 && self.cancelled != Some(req.id) {
+            self.cancelled = Some(req.id);
+            out.push(Output::Log(
+                Level::Info,
+                format!("stopping the solve for '{}': a newer trigger", req.trigger),
+            ));
+            out.push(Output::CancelSolve(req.id));
+        }
     }
 
     /// A parameter set: only that parameter changes (positions from the topics stay).
@@ -464,10 +497,11 @@ impl Engine {
             return;
         }
         let from = next.saturating_sub(cur.first_slot) as usize;
-        let mut breaches: Vec<String> = fallback::limit_breaches_from(&self.wanted, &cur.plan, from)
-            .iter()
-            .map(|v| v.to_string())
-            .collect();
+        let mut breaches: Vec<String> =
+            fallback::limit_breaches_from(&self.wanted, &cur.plan, from)
+                .iter()
+                .map(|v| v.to_string())
+                .collect();
         // The whole mission's transmit energy against the (new) average budgets.
         let (source_j, relay_j) = self.committed_energy_j(self.mission_slots);
         let mission_s = f64::from(self.mission_slots) * self.wanted.slot_s;
@@ -680,7 +714,7 @@ impl Engine {
         let lead = self.lead_slots(&leg);
         let most = self.mission_slots.saturating_sub(cur_slot + 1).max(1);
         let mut k = cur_slot + lead.min(most) - 1;
-        if matches!(leg.kind, LegKind::Quick | LegKind::Cold) {
+        if matches!(leg.kind, LegKind::Quick | LegKind::Coarse | LegKind::Cold) {
             k = self.coarse_anchor(k);
         }
         let remaining = self.mission_slots.saturating_sub(k);
@@ -861,6 +895,10 @@ impl Engine {
             return;
         };
         self.diag.last_solve_time_s = solve_time_s;
+        if self.cancelled.take() == Some(id) {
+            self.next_leg = None;
+            return;
+        }
         let fallback_waits = self.staged.as_ref().is_some_and(|st| st.leg.is_none());
         if fallback_waits || self.current.as_ref().map(|c| c.plan_id) != self.in_flight_basis {
             out.push(Output::Log(
@@ -916,14 +954,14 @@ impl Engine {
         let first = outcome.history.first().copied().unwrap_or(f64::NAN);
         let last = outcome.evaluation.see_bits_per_joule;
         let gain = (last - first) / first.abs().max(1e-300);
-        let gain = if gain.is_finite() { gain } else { f64::INFINITY };
+        let gain = if gain.is_finite() {
+            gain
+        } else {
+            f64::INFINITY
+        };
         self.next_leg = if self.wanted.anytime {
-            req.leg.next(
-                outcome.iterations,
-                gain,
-                self.wanted.tolerance,
-                self.wanted.replan_max_iterations,
-            )
+            req.leg
+                .next(outcome.iterations, gain, self.wanted.replan_max_iterations)
         } else {
             None
         };
@@ -1002,7 +1040,10 @@ impl Engine {
         if let Some(st) = self.staged.take() {
             if st.leg.is_none() && st.first_slot < k {
                 // A fallback the door ticked past: from the slot that begins now.
-                let name = st.trigger.trim_start_matches("fallback: parameter ").to_string();
+                let name = st
+                    .trigger
+                    .trim_start_matches("fallback: parameter ")
+                    .to_string();
                 if let Some(fb) = self.fallback_at(k, &name) {
                     self.next_plan_id += 1;
                     self.publish(fb, out);

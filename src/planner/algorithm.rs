@@ -331,7 +331,7 @@ pub fn run(
     let mut rejected_schedules = 0u32;
     let mut beta = 0.0;
     let mut momentum_base: Option<Iterate> = None;
-    while iterations < opts.max_iterations {
+    while iterations < opts.max_iterations && !obs.stop_requested() {
         iterations += 1;
         let before = see;
         // Steps 3-4: scheduling (P1.1) and power (P1.2.2).

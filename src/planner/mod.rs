@@ -400,17 +400,16 @@ pub fn plan_mission_observed(
     finish(s, &ctx, mission, design, start, run, slot_iterations)
 }
 
-/// Outer iterations of a quick plan's coarse runs.
-const QUICK_COARSE_ITERATIONS: u32 = 3;
-
-/// A quick valid plan of the proposed design, the first of an anytime sequence: a few outer
-/// iterations on the coarse grid of a multilevel plan, carried to the mission's grid and
-/// repaired there (about a tenth of a full plan's SEE gap for a twentieth of its time); one
-/// outer iteration on the mission's grid when no coarse grid fits (or with
-/// `joint_step: false`, which keeps to one grid).
-pub fn plan_mission_quick(
+/// A cold plan of the proposed design with capped effort, for anytime planning: the
+/// multilevel plan with at most `coarse_iterations` outer iterations on the coarse grid and
+/// `fine_iterations` on the mission's grid after it (0: the coarse plan carried over and
+/// repaired). With no coarse grid (or `joint_step: false`, which keeps to one grid), at most
+/// `fine_iterations` (at least one) on the mission's grid.
+pub fn plan_mission_capped(
     s: &Scenario,
     mission: &Mission,
+    coarse_iterations: u32,
+    fine_iterations: u32,
     obs: &dyn Observer,
 ) -> Result<PlanOutcome, PlanError> {
     let ctx = Context::new(s, mission.clone());
@@ -422,25 +421,27 @@ pub fn plan_mission_quick(
         .flatten();
     let multilevel = coarse.and_then(|f| {
         let cbase = algorithm::RunOptions {
-            max_iterations: QUICK_COARSE_ITERATIONS.min(s.max_iterations),
+            max_iterations: coarse_iterations.min(s.max_iterations),
             tolerance: base.tolerance * COARSE_TOLERANCE_FACTOR,
             ..base.clone()
         };
         let fbase = algorithm::RunOptions {
-            max_iterations: 0,
+            max_iterations: fine_iterations.min(s.max_iterations),
+            gap_start: FINE_GAP_START,
             ..base.clone()
         };
-        multilevel_runs(&ctx, f, design, (&cbase, &fbase), 2, obs).ok()
+        let n_models = if s.multi_start { 3 } else { 2 };
+        multilevel_runs(&ctx, f, design, (&cbase, &fbase), n_models, obs).ok()
     });
     let finished = match multilevel {
         Some(done) => done,
         None => {
-            let one = algorithm::RunOptions {
-                max_iterations: 1,
+            let capped = algorithm::RunOptions {
+                max_iterations: fine_iterations.clamp(1, s.max_iterations.max(1)),
                 ..base.clone()
             };
             let starts = starts_with_step(&ctx, design, base.step, obs)?;
-            run_starts(&ctx, starts.into_iter().take(1).collect(), &one, "", obs)?
+            run_starts(&ctx, starts.into_iter().take(1).collect(), &capped, "", obs)?
         }
     };
     let Finished {

@@ -65,6 +65,12 @@ pub trait Observer: Sync {
     fn end(&self, _work: Work, _solve: Option<SolveStats>) {}
     /// An outer iteration finished.
     fn progress(&self, _p: &Progress<'_>) {}
+    /// Whether the caller wants the run stopped: checked before each outer iteration, a
+    /// stopped run returns its best iterate so far (the caller then knows the result is cut
+    /// short, so it stays deterministic where no one stops it).
+    fn stop_requested(&self) -> bool {
+        false
+    }
 }
 
 /// An observer that ignores everything.

@@ -428,13 +428,18 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
     let mut engine = Engine::new(scenario.clone(), EngineConfig::from_scenario(&scenario));
     let (solve_tx, mut solve_rx) =
         mpsc::unbounded_channel::<(u64, Result<Box<crate::planner::PlanOutcome>, String>, f64)>();
+    // The stop flag of the solve in flight (one at a time), raised by `CancelSolve`.
+    let mut solve_stop: Option<(u64, Arc<StopFlag>)> = None;
     let spawn_solve = |req: Box<SolveRequest>| {
         let tx = solve_tx.clone();
+        let stop = Arc::new(StopFlag::default());
+        let flag = stop.clone();
         tokio::task::spawn_blocking(move || {
             let t0 = Instant::now();
-            let result = engine::solve(&req);
+            let result = engine::solve_observed(&req, flag.as_ref());
             let _ = tx.send((req.id, result, t0.elapsed().as_secs_f64()));
         });
+        stop
     };
     let mut pending = engine.start(now_s(sim_now));
     log(
@@ -459,7 +464,15 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
     loop {
         for o in pending.drain(..) {
             match o {
-                Output::SolveRequested(req) => spawn_solve(req),
+                Output::SolveRequested(req) => {
+                    let id = req.id;
+                    solve_stop = Some((id, spawn_solve(req)));
+                }
+                Output::CancelSolve(id) => {
+                    if let Some((_, flag)) = solve_stop.as_ref().filter(|(i, _)| *i == id) {
+                        flag.0.store(true, std::sync::atomic::Ordering::Relaxed);
+                    }
+                }
                 Output::Log(level, msg) => log(&node, level, &msg),
                 Output::MissionComplete => {}
                 other => publish(&out, &engine, other, &frame(), &full_name, now_s(sim_now)),
@@ -591,5 +604,15 @@ fn publish(
             OutMessage::Markers(msg) => drop(out.markers.publish(msg)),
             OutMessage::Diagnostics(msg) => drop(out.diagnostics.publish(msg)),
         }
+    }
+}
+
+/// A solve's stop flag: the planner checks it before each outer iteration.
+#[derive(Debug, Default)]
+struct StopFlag(std::sync::atomic::AtomicBool);
+
+impl crate::planner::Observer for StopFlag {
+    fn stop_requested(&self) -> bool {
+        self.0.load(std::sync::atomic::Ordering::Relaxed)
     }
 }

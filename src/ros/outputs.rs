@@ -163,6 +163,9 @@ pub fn messages(
                 status: vec![status],
             })]
         }
-        Output::SolveRequested(_) | Output::Log(..) | Output::MissionComplete => Vec::new(),
+        Output::SolveRequested(_)
+        | Output::CancelSolve(_)
+        | Output::Log(..)
+        | Output::MissionComplete => Vec::new(),
     }
 }

@@ -1,6 +1,9 @@
 //! The figures behind `relay_planner bench`: cold plans with where their time goes, time per
 //! outer iteration against N, one and two threads, warm replans after an eavesdropper move,
-//! and the default design against plain Algorithm 1 on a set of random scenarios.
+//! the default design against plain Algorithm 1 on a set of random scenarios, and the anytime
+//! curve ([`anytime`]).
+
+pub mod anytime;
 
 use std::path::{Path, PathBuf};
 use std::time::Instant;
