@@ -87,8 +87,7 @@ fn walking_eavesdropper_replays_in_both_storages() {
             assert!((p.header.stamp.as_secs_f64() - start).abs() < 1e-6);
         }
         // Mission starts at the first /clock (1000 s); the eavesdropper walks 5 m/s from
-        // x = 100, so it has moved more than 10 m first at the input of t = 1003 s (slot 4)
-        // and the replan starts at the next slot boundary.
+        // x = 100.
         assert!((ps[0].mission_start.as_secs_f64() - 1000.0).abs() < 1e-9);
         // Anytime: the quick start-up plan, then its legs until one converges.
         let moved = ps
@@ -102,7 +101,10 @@ fn walking_eavesdropper_replays_in_both_storages() {
             "{}",
             ps[moved].trigger
         );
-        assert_eq!(ps[moved].first_slot, 5);
+        // Each start-up leg plans with the eavesdropper's newest position, so the walk first
+        // leaves the newest plan's by more than 10 m at t = 1005 s (slot 6), as the start-up
+        // sequence ends: that replan flies from slot 7.
+        assert_eq!(ps[moved].first_slot, 7);
         for p in &ps[moved..] {
             assert!(
                 p.trigger.starts_with("eavesdroppers moved"),

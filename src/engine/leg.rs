@@ -145,8 +145,14 @@ mod tests {
             (c.kind, c.label().as_str()),
             (LegKind::Coarse, "startup, leg 2")
         );
-        assert_eq!(c.next(2, 0.0, 5).unwrap().kind, LegKind::Warm { cap: 4 });
-        assert_eq!(c.next(1, 0.5, 5), None);
+        let full = COARSE_LEG_FINE_ITERATIONS;
+        assert_eq!(
+            c.next(full, 0.0, 5).unwrap().kind,
+            LegKind::Warm {
+                cap: (2 * full).min(5)
+            }
+        );
+        assert_eq!(c.next(full - 1, 0.5, 5), None);
         // Without anytime: one replan.
         assert_eq!(
             Leg::first("y".into(), false, false, 5).kind,

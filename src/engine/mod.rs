@@ -88,6 +88,8 @@ const LEAD_MARGIN: f64 = 1.5;
 const MAX_LEAD_SLOTS: u32 = 1000;
 /// Most slots a cold leg's anchor moves later to find a coarse grid.
 const MAX_ANCHOR_SHIFT: u32 = 4;
+/// Slots per coarse slot a cold leg's anchor is moved later for, at most.
+const MIN_ANCHOR_FACTOR: usize = 3;
 
 /// Largest coordinate accepted from an input, m (anything larger is a unit or frame error).
 pub const MAX_COORDINATE_M: f64 = 1.0e6;
@@ -443,10 +445,23 @@ impl Engine {
     /// new sequence starts within an outer iteration. A sequence's first leg (quick, or one
     /// outer iteration) is never stopped, so a stream of triggers cannot starve the plan.
     fn maybe_cancel(&mut self, now_s: f64, out: &mut Vec<Output>) {
-        let Some(req) = &self.in_flight else { return };
         let due = self.pending_trigger.is_some()
             && now_s - self.last_request_s >= self.config.min_replan_interval_s;
-        if due && req.leg.number > 1 && self.cancelled != Some(req.id) {
+        if !due {
+            return;
+        }
+        // A refining leg's plan waiting for its slot was made for the old inputs: dropped.
+        let refining = |leg: &Option<Leg>| leg.as_ref().is_some_and(|l| l.number > 1);
+        if self.staged.as_ref().is_some_and(|st| refining(&st.leg)) {
+            if let Some(st) = self.staged.take() {
+                out.push(Output::Log(
+                    Level::Info,
+                    format!("plan for '{}' dropped: a newer trigger", st.trigger),
+                ));
+            }
+        }
+        let Some(req) = &self.in_flight else { return };
+        if req.leg.number > 1 && self.cancelled != Some(req.id) {
             self.cancelled = Some(req.id);
             out.push(Output::Log(
                 Level::Info,
@@ -794,8 +809,9 @@ impl Engine {
         }
     }
 
-    /// The anchor at or up to [`MAX_ANCHOR_SHIFT`] slots after `k` that leaves a remainder
-    /// with the coarsest multilevel grid, so a cold plan gets its coarse start.
+    /// The first anchor at or up to [`MAX_ANCHOR_SHIFT`] slots after `k` that leaves a
+    /// remainder with a multilevel grid of at least [`MIN_ANCHOR_FACTOR`] slots per coarse
+    /// slot (else the coarsest there is), so a cold plan gets its coarse start.
     fn coarse_anchor(&self, k: u32) -> u32 {
         let factor = |k: u32| {
             let left = self.mission_slots.saturating_sub(k) as usize;
@@ -803,7 +819,8 @@ impl Engine {
         };
         let last = (k + MAX_ANCHOR_SHIFT).min(self.mission_slots.saturating_sub(2).max(k));
         let best = (k..=last).map(factor).max().unwrap_or(0);
-        (k..=last).find(|&j| factor(j) == best).unwrap_or(k)
+        let enough = best.min(MIN_ANCHOR_FACTOR);
+        (k..=last).find(|&j| factor(j) >= enough).unwrap_or(k)
     }
 
     /// Source and relay energy, J, of the flown slots and of the current plan's slots up to

@@ -110,6 +110,11 @@ const DIAGNOSTICS_PERIOD: Duration = Duration::from_secs(1);
 
 /// Runs the node until SIGINT or SIGTERM (blocking).
 pub fn run(ros: Parsed) -> Result<(), NodeError> {
+    // The planner's threads yield to the node's: setpoints, diagnostics and services keep
+    // their times while a solve keeps both cores busy. (A pool built already is kept.)
+    let _ = rayon::ThreadPoolBuilder::new()
+        .start_handler(|_| lower_this_thread_priority())
+        .build_global();
     let rt = tokio::runtime::Builder::new_multi_thread()
         .worker_threads(2)
         .enable_all()
@@ -435,6 +440,7 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
         let stop = Arc::new(StopFlag::default());
         let flag = stop.clone();
         tokio::task::spawn_blocking(move || {
+            lower_this_thread_priority();
             let t0 = Instant::now();
             let result = engine::solve_observed(&req, flag.as_ref());
             let _ = tx.send((req.id, result, t0.elapsed().as_secs_f64()));
@@ -614,5 +620,19 @@ struct StopFlag(std::sync::atomic::AtomicBool);
 impl crate::planner::Observer for StopFlag {
     fn stop_requested(&self) -> bool {
         self.0.load(std::sync::atomic::Ordering::Relaxed)
+    }
+}
+
+/// Nice value of the planner's threads: below the node's I/O, above idle work.
+const SOLVER_NICE: libc::c_int = 10;
+
+/// Lowers the calling thread's scheduling priority to [`SOLVER_NICE`] (Linux keeps a nice
+/// value per thread; elsewhere, or if refused, the thread keeps its priority).
+fn lower_this_thread_priority() {
+    #[cfg(target_os = "linux")]
+    // SAFETY: gettid and setpriority take no pointers; failure only leaves the priority.
+    unsafe {
+        let tid = libc::gettid();
+        libc::setpriority(libc::PRIO_PROCESS, tid as libc::id_t, SOLVER_NICE);
     }
 }

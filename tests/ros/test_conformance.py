@@ -106,6 +106,13 @@ def test_late_joiners_get_the_newest_plan_only(ros):
             before = int(value(diags[-1][1], "plans_published"))
             assert call(ros, Trigger, "/late/relay_planner/replan", Trigger.Request()).success
             assert spin_until(ros, lambda: int(value(diags[-1][1], "plans_published")) > before, 30), node.text()
+        # Anytime legs follow each replan: wait until no plan has come for 3 s.
+        published = lambda: int(value(diags[-1][1], "plans_published"))
+        settled_at, count = time.time(), published()
+        while time.time() - settled_at < 3.0:
+            spin_until(ros, lambda: False, 0.5)
+            if published() != count:
+                settled_at, count = time.time(), published()
         newest_id = int(value(diags[-1][1], "current_plan_id"))
         assert newest_id >= 5
         durable, volatile = [], []
