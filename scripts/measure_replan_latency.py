@@ -1,8 +1,9 @@
 """Replan latency of the relay_planner node: eavesdropper input sent -> new plan received.
 
 Starts the node on the paper's scenario (or PARAMS_FILE), waits for the start-up plan, then
-moves the eavesdropper several times and prints each latency and the median. Needs the ROS 2
-environment of scripts/setup_ros_venv.sh:
+moves the eavesdropper several times and prints each latency (to the first plan answering
+the move, and to the last of its anytime legs) and the median. Between moves it waits until
+`/diagnostics` says no plan is on its way (`refining: false`). Needs the ROS 2 environment of scripts/setup_ros_venv.sh:
 
     . build/ros/env.sh && python scripts/measure_replan_latency.py [PARAMS_FILE] [--moves N]
 """
@@ -15,6 +16,7 @@ import time
 from pathlib import Path
 
 import rclpy
+from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import Pose, PoseArray
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
@@ -37,6 +39,11 @@ def main():
     qos = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL, reliability=ReliabilityPolicy.RELIABLE)
     node.create_subscription(RelayPlan, "/relay/plan", lambda m: plans.append((time.time(), m)), qos)
     pub = node.create_publisher(PoseArray, "/relay/eavesdroppers", 10)
+    refining = []
+    node.create_subscription(
+        DiagnosticArray, "/diagnostics",
+        lambda m: refining.extend(kv.value == "true" for s in m.status for kv in s.values if kv.key == "refining"),
+        10)
 
     def spin_until(cond, timeout):
         t0 = time.time()
@@ -48,7 +55,17 @@ def main():
         t0 = time.time()
         if not spin_until(lambda: plans, 600):
             raise SystemExit("no start-up plan")
-        print(f"start-up plan after {time.time() - t0:.1f} s: {len(plans[-1][1].slots)} slots")
+        print(f"start-up plan after {time.time() - t0:.2f} s: {len(plans[-1][1].slots)} slots")
+
+        def settle():
+            """Spins until the node reports no plan on its way; returns the last plan's time."""
+            n = len(refining)
+            spin_until(lambda: len(refining) > n and not refining[-1], 600)
+            return plans[-1][0]
+
+        last = settle()
+        print(f"start-up sequence ended after {last - t0:.2f} s, {len(plans)} plans, "
+              f"SEE {plans[-1][1].see_bits_per_joule / 1e3:.3f} kbit/J (its own slots)")
         latencies = []
         for k in range(args.moves):
             before = max(p.plan_id for _, p in plans)
@@ -58,12 +75,16 @@ def main():
             msg.poses = [pose]
             t_sent = time.time()
             pub.publish(msg)
-            if not spin_until(lambda: max(p.plan_id for _, p in plans) > before, 600):
+            answer = lambda: [(t, p) for t, p in plans if p.plan_id > before and p.trigger.startswith("eavesdroppers")]
+            if not spin_until(answer, 600):
                 raise SystemExit("no replan")
-            t_recv, plan = max(plans, key=lambda x: x[1].plan_id)
+            t_recv, plan = answer()[0]
             latencies.append(t_recv - t_sent)
+            t_last = settle()
+            legs = len(answer())
             print(f"move {k + 1}: '{plan.trigger}', slots {plan.first_slot}..{plan.first_slot + len(plan.slots) - 1}, "
-                  f"solve {plan.solve_time_s:.2f} s, {plan.iterations} iterations, latency {t_recv - t_sent:.2f} s")
+                  f"solve {plan.solve_time_s:.2f} s, {plan.iterations} iterations, latency {t_recv - t_sent:.2f} s; "
+                  f"{legs} legs, the last {t_last - t_sent:.2f} s after the move")
         print(f"median replan latency: {statistics.median(latencies):.2f} s over {len(latencies)} moves")
     finally:
         proc.send_signal(signal.SIGINT)

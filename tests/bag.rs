@@ -89,22 +89,16 @@ fn walking_eavesdropper_replays_in_both_storages() {
         // Mission starts at the first /clock (1000 s); the eavesdropper walks 5 m/s from
         // x = 100.
         assert!((ps[0].mission_start.as_secs_f64() - 1000.0).abs() < 1e-9);
-        // Anytime: the quick start-up plan, then its legs until one converges.
-        let moved = ps
-            .iter()
-            .position(|p| !p.trigger.starts_with("startup"))
-            .expect("a replan");
-        assert!(moved >= 2, "a start-up leg follows the quick plan");
-        assert_eq!(ps[1].trigger, "startup, leg 2");
+        // The replay's solves take no time: the start-up plan is the converged one, and the
+        // walk has left its position by more than 10 m first at the input of t = 1003 s
+        // (slot 4), so the replan flies from the next slot.
         assert!(
-            ps[moved].trigger.starts_with("eavesdroppers moved"),
+            ps[1].trigger.starts_with("eavesdroppers moved"),
             "{}",
-            ps[moved].trigger
+            ps[1].trigger
         );
-        // Each start-up leg plans with the eavesdropper's newest position, so the walk first
-        // leaves the newest plan's by more than 10 m at t = 1005 s (slot 6), as the start-up
-        // sequence ends: that replan flies from slot 7.
-        assert_eq!(ps[moved].first_slot, 7);
+        assert_eq!(ps[1].first_slot, 5);
+        let moved = 1;
         for p in &ps[moved..] {
             assert!(
                 p.trigger.starts_with("eavesdroppers moved"),

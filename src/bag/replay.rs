@@ -5,7 +5,9 @@
 //!   `use_sim_time`), else the log time.
 //! - Solves run inline at the bag time they are requested and report `solve_time_s: 0.0`,
 //!   so the outputs never depend on wall time: the same bag and parameters give the same
-//!   bag out, byte for byte.
+//!   bag out, byte for byte. The engine knows ([`Engine::with_instant_solves`]): a
+//!   sequence's first plan is a whole one (converged at start-up, `replan_max_iterations`
+//!   after a trigger), then anytime legs go on while they gain.
 //! - Between inputs the engine is ticked at every slot boundary, so each setpoint is logged
 //!   at the start of its slot; after the last input it runs on until the mission completes.
 //! - Every message the node would publish is written through [`crate::ros::outputs`], the
@@ -456,7 +458,8 @@ pub fn replay(opts: &ReplayOptions) -> Result<ReplaySummary, BagError> {
     }
     let scenario = opts.scenario.clone();
     let mut d = Driver {
-        engine: Engine::new(scenario.clone(), EngineConfig::from_scenario(&scenario)),
+        engine: Engine::new(scenario.clone(), EngineConfig::from_scenario(&scenario))
+            .with_instant_solves(),
         writer,
         frame_id: scenario.frame_id.clone(),
         now: 0.0,

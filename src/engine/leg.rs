@@ -3,8 +3,9 @@
 //!
 //! A plan can only take over at the slot its first state belongs to, so improvement comes in
 //! legs, each planned from the state the plan in force will have at its anchor slot and
-//! warm-started from that plan. The legs' caps grow (1, 2, 4, ... outer iterations, at most
-//! `replan_max_iterations`) so the first is ready within a slot and later ones climb further;
+//! warm-started from that plan. The legs' caps grow (from as many outer iterations as fit in
+//! a slot at the last solve's pace, at least one, doubling up to `replan_max_iterations`) so
+//! the first is ready within a slot and later ones climb further;
 //! the sequence ends with the first leg that converges or gains less than
 //! [`LEG_MIN_GAIN_PER_ITERATION`] per outer iteration.
 //! At start-up (and after the fallback) the first leg is a quick cold plan (a few coarse-grid
@@ -51,13 +52,22 @@ pub const COARSE_EXPECTED_ITERATIONS: f64 = 12.0;
 pub const LEG_MIN_GAIN_PER_ITERATION: f64 = 1e-4;
 
 impl Leg {
-    /// The first leg for `reason`: quick and cold when `cold`, else warm with one outer
-    /// iteration (`anytime`) or `replan_max_iterations` (a single replan).
-    pub fn first(reason: String, cold: bool, anytime: bool, replan_max_iterations: u32) -> Self {
+    /// The first leg for `reason`: quick and cold when `cold`, else warm with `fits` outer
+    /// iterations (`anytime`: as many as fit in a slot, at least one) or
+    /// `replan_max_iterations` (a single replan).
+    pub fn first(
+        reason: String,
+        cold: bool,
+        anytime: bool,
+        replan_max_iterations: u32,
+        fits: u32,
+    ) -> Self {
         let kind = match (cold, anytime) {
             (true, true) => LegKind::Quick,
             (true, false) => LegKind::Cold,
-            (false, true) => LegKind::Warm { cap: 1 },
+            (false, true) => LegKind::Warm {
+                cap: fits.clamp(1, replan_max_iterations.max(1)),
+            },
             (false, false) => LegKind::Warm {
                 cap: replan_max_iterations,
             },
@@ -123,7 +133,7 @@ mod tests {
 
     #[test]
     fn caps_grow_to_the_replan_cap_and_stop_on_convergence() {
-        let mut leg = Leg::first("x".into(), false, true, 5);
+        let mut leg = Leg::first("x".into(), false, true, 5, 1);
         let mut caps = vec![];
         while let LegKind::Warm { cap } = leg.kind {
             caps.push(cap);
@@ -138,7 +148,7 @@ mod tests {
         assert_eq!(leg.next(3, 1e-2, 5), None);
         assert_eq!(leg.next(5, 4.0 * LEG_MIN_GAIN_PER_ITERATION, 5), None);
         // Start-up: quick, then the coarse climb, then warm legs.
-        let q = Leg::first("startup".into(), true, true, 5);
+        let q = Leg::first("startup".into(), true, true, 5, 1);
         assert_eq!(q.kind, LegKind::Quick);
         let c = q.next(0, 0.0, 5).unwrap();
         assert_eq!(
@@ -155,9 +165,21 @@ mod tests {
         assert_eq!(c.next(full - 1, 0.5, 5), None);
         // Without anytime: one replan.
         assert_eq!(
-            Leg::first("y".into(), false, false, 5).kind,
+            Leg::first("y".into(), false, false, 5, 1).kind,
             LegKind::Warm { cap: 5 }
         );
-        assert_eq!(Leg::first("y".into(), true, false, 5).kind, LegKind::Cold);
+        assert_eq!(
+            Leg::first("y".into(), true, false, 5, 1).kind,
+            LegKind::Cold
+        );
+        // As many iterations as fit in a slot, within the replan cap.
+        assert_eq!(
+            Leg::first("z".into(), false, true, 5, 3).kind,
+            LegKind::Warm { cap: 3 }
+        );
+        assert_eq!(
+            Leg::first("z".into(), false, true, 5, 99).kind,
+            LegKind::Warm { cap: 5 }
+        );
     }
 }

@@ -88,8 +88,6 @@ const LEAD_MARGIN: f64 = 1.5;
 const MAX_LEAD_SLOTS: u32 = 1000;
 /// Most slots a cold leg's anchor moves later to find a coarse grid.
 const MAX_ANCHOR_SHIFT: u32 = 4;
-/// Slots per coarse slot a cold leg's anchor is moved later for, at most.
-const MIN_ANCHOR_FACTOR: usize = 3;
 
 /// Largest coordinate accepted from an input, m (anything larger is a unit or frame error).
 pub const MAX_COORDINATE_M: f64 = 1.0e6;
@@ -223,6 +221,8 @@ pub struct Diagnostics {
     pub last_rejection: Option<Rejection>,
     pub plans_published: u32,
     pub mission_complete: bool,
+    /// Another plan is on its way (an anytime leg, a replan, a plan waiting for its slot).
+    pub refining: bool,
     /// The mission flown so far: the engine's ledger itself (every setpoint sent, across plans).
     pub flown: Ledger,
 }
@@ -297,6 +297,8 @@ pub struct Engine {
     in_flight_basis: Option<u32>,
     /// The solve in flight asked to stop (its result is dropped).
     cancelled: Option<u64>,
+    /// Solves take no time (the replay runs them inline at the time they are asked for).
+    instant_solves: bool,
 }
 
 impl Engine {
@@ -327,7 +329,17 @@ impl Engine {
             late_factor: 1,
             in_flight_basis: None,
             cancelled: None,
+            instant_solves: false,
         }
+    }
+
+    /// The engine for a door whose solves take no time (the replay runs them inline): the
+    /// first leg of a sequence is then a whole plan (cold and converged at start-up, warm
+    /// with `replan_max_iterations` after a trigger), as if on an infinitely fast machine,
+    /// since a quick first plan would only cost SEE there.
+    pub fn with_instant_solves(mut self) -> Self {
+        self.instant_solves = true;
+        self
     }
 
     /// The mission flown so far (every setpoint sent, across plans).
@@ -372,8 +384,11 @@ impl Engine {
     }
 
     /// Health figures.
-    pub fn diagnostics(&self) -> &Diagnostics {
-        &self.diag
+    pub fn diagnostics(&self) -> Diagnostics {
+        Diagnostics {
+            refining: self.refining(),
+            ..self.diag.clone()
+        }
     }
 
     /// Requests the start-up plan.
@@ -387,7 +402,20 @@ impl Engine {
     /// The first leg of a sequence for `reason` (`cold`: no plan to warm-start from).
     fn first_leg(&self, reason: String, cold: bool) -> Leg {
         let s = &self.wanted;
-        Leg::first(reason, cold, s.anytime, s.replan_max_iterations)
+        if self.instant_solves {
+            return Leg::first(reason, cold, false, s.replan_max_iterations, u32::MAX);
+        }
+        // Outer iterations that fit in one slot's lead at the last solve's pace (all of
+        // them when solves report no time, as the replay's do).
+        let per_iteration_s = LEAD_MARGIN * self.pace_s;
+        let fits = if per_iteration_s > 0.0 {
+            (s.slot_s / per_iteration_s)
+                .floor()
+                .min(f64::from(u32::MAX)) as u32
+        } else {
+            u32::MAX
+        };
+        Leg::first(reason, cold, s.anytime, s.replan_max_iterations, fits)
     }
 
     /// Whether another plan is on its way: a leg still to ask for, a solve in flight or a
@@ -555,7 +583,7 @@ impl Engine {
         self.next_plan_id += 1;
         self.next_leg = None;
         self.staged = Some(fb);
-        out.push(Output::Diagnostics(self.diag.clone()));
+        out.push(Output::Diagnostics(self.diagnostics()));
     }
 
     /// The fallback taking over at mission slot `slot`, from the state the plan in force
@@ -590,7 +618,7 @@ impl Engine {
             reason,
             at_s: now_s,
         });
-        out.push(Output::Diagnostics(self.diag.clone()));
+        out.push(Output::Diagnostics(self.diagnostics()));
     }
 
     fn want_replan(&mut self, trigger: String) {
@@ -809,9 +837,9 @@ impl Engine {
         }
     }
 
-    /// The first anchor at or up to [`MAX_ANCHOR_SHIFT`] slots after `k` that leaves a
-    /// remainder with a multilevel grid of at least [`MIN_ANCHOR_FACTOR`] slots per coarse
-    /// slot (else the coarsest there is), so a cold plan gets its coarse start.
+    /// The anchor at or up to [`MAX_ANCHOR_SHIFT`] slots after `k` that leaves a remainder
+    /// with the coarsest multilevel grid (the first such), so a cold plan gets its coarse
+    /// start: a 3 s grid where a 5 s one is four slots later was measured to end 1 % lower.
     fn coarse_anchor(&self, k: u32) -> u32 {
         let factor = |k: u32| {
             let left = self.mission_slots.saturating_sub(k) as usize;
@@ -819,8 +847,7 @@ impl Engine {
         };
         let last = (k + MAX_ANCHOR_SHIFT).min(self.mission_slots.saturating_sub(2).max(k));
         let best = (k..=last).map(factor).max().unwrap_or(0);
-        let enough = best.min(MIN_ANCHOR_FACTOR);
-        (k..=last).find(|&j| factor(j) >= enough).unwrap_or(k)
+        (k..=last).find(|&j| factor(j) == best).unwrap_or(k)
     }
 
     /// Source and relay energy, J, of the flown slots and of the current plan's slots up to
@@ -1037,7 +1064,7 @@ impl Engine {
             flown: self.diag.flown,
         });
         self.current = Some(active);
-        out.push(Output::Diagnostics(self.diag.clone()));
+        out.push(Output::Diagnostics(self.diagnostics()));
     }
 
     fn tick(&mut self, now_s: f64, out: &mut Vec<Output>) {
@@ -1051,7 +1078,7 @@ impl Engine {
             self.pending_trigger = None;
             out.push(Output::Log(Level::Info, "mission complete".into()));
             out.push(Output::MissionComplete);
-            out.push(Output::Diagnostics(self.diag.clone()));
+            out.push(Output::Diagnostics(self.diagnostics()));
             return;
         }
         if let Some(st) = self.staged.take() {

@@ -488,7 +488,7 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
             _ = &mut shutdown => break,
             _ = tick.tick() => Input::Tick,
             _ = diagnostics_tick.tick() => {
-                let d = Output::Diagnostics(engine.diagnostics().clone());
+                let d = Output::Diagnostics(engine.diagnostics());
                 publish(&out, &engine, d, &frame(), &full_name, now_s(sim_now));
                 continue;
             }

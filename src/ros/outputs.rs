@@ -126,6 +126,7 @@ pub fn messages(
                 kv("inputs_rejected", d.inputs_rejected.to_string()),
                 kv("plans_published", d.plans_published.to_string()),
                 kv("mission_complete", d.mission_complete.to_string()),
+                kv("refining", d.refining.to_string()),
                 kv("current_plan_id", current_plan_id.to_string()),
             ];
             let f = &d.flown;

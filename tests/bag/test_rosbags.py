@@ -159,18 +159,15 @@ def test_rosbags_bag_replays(tmp_path, name, storage, compression, jazzy_type_ha
     plans = [m for topic, _, m in msgs if topic == "/relay/plan"]
     for p in plans:
         validate_plan(p)
-    # Replans at the right bag times: the mission starts at the first /clock with the quick
-    # plan; its legs (one a slot) each plan with the eavesdropper's newest position, so the
-    # walk (5 m/s, at 1 Hz) first leaves the newest plan's position by more than 10 m at
-    # t = START + 5 s (slot 6, as the start-up sequence ends), and that replan flies from
-    # slot 7, logged at that slot's start.
+    # Replans at the right bag times: the mission starts at the first /clock; the
+    # eavesdropper has moved more than 10 m first at t = START + 3 s (slot 4), so the first
+    # replan flies from slot 5 and is logged at that slot's start (the replay's solves take no
+    # time, so the start-up plan is the converged one and no start-up legs follow).
     assert plans[0].trigger == "startup" and secs(plans[0].mission_start) == START_S
-    assert plans[1].trigger == "startup, leg 2"
-    moved = next(i for i, p in enumerate(plans) if not p.trigger.startswith("startup"))
-    assert plans[moved].trigger.startswith("eavesdroppers moved")
-    assert plans[moved].first_slot == 7
+    assert plans[1].trigger.startswith("eavesdroppers moved")
+    assert plans[1].first_slot == 5
     plan_times = [t for topic, t, _ in msgs if topic == "/relay/plan"]
-    assert plan_times[moved] == (START_S + 6) * 10**9
+    assert plan_times[1] == (START_S + 4) * 10**9
     setpoints = [m for topic, _, m in msgs if topic == "/relay/setpoint"]
     assert [s.slot for s in setpoints] == list(range(1, SLOTS + 1))
 

@@ -352,3 +352,31 @@ def test_service_endpoints_announce_the_service_hash(ros, jazzy_type_hash):
             assert hashes(service) == [jazzy_type_hash(type_name)], service
     finally:
         node.stop()
+
+
+def test_anytime_a_plan_within_a_slot_of_start_up_then_better_legs(ros):
+    """T = 300 s: the quick plan is published within a slot of start-up, so a late joiner
+    after the first second gets a plan at once; better plans follow, each from a later slot,
+    until the node reports that none is on its way."""
+    t0 = time.time()
+    node = in_ns("/any", horizon=300.0, iterations=200)
+    try:
+        diags = diagnostics_of(ros, "/any/relay_planner")
+        spin_until(ros, lambda: False, 1.5)
+        late = []
+        ros.create_subscription(RelayPlan, "/any/relay/plan", late.append, LATCHED)
+        assert spin_until(ros, lambda: late, 1.0), node.text()
+        first = late[0]
+        assert first.trigger == "startup" and first.first_slot == 1, first.trigger
+        assert first.solve_time_s < 1.0
+        # The mission started with it, under a second after the process (its start included).
+        assert first.mission_start.sec + first.mission_start.nanosec * 1e-9 - t0 < 1.5
+        done = lambda: len(late) >= 2 and diags and value(diags[-1][1], "refining") == "false"
+        assert spin_until(ros, done, 120), node.text()
+        for a, b in zip(late, late[1:]):
+            assert b.plan_id > a.plan_id and b.first_slot > a.first_slot
+            assert b.trigger.startswith("startup, leg "), b.trigger
+            assert b.first_slot + len(b.slots) - 1 == 300
+        assert late[-1].see_bits_per_joule > first.see_bits_per_joule
+    finally:
+        node.stop()

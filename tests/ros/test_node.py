@@ -203,7 +203,8 @@ def test_late_joiner_gets_the_plan_and_setpoints_come_once_per_slot(ros, planner
     ros.create_subscription(RelayPlan, "/relay/plan", late.append, LATCHED)
     assert spin_until(ros, lambda: late, 20), "a late joiner got no plan"
     plan = newest(late)
-    assert plan.trigger == "startup" and plan.first_slot == 1 and len(plan.slots) == 60
+    # The quick start-up plan or one of its legs, each to the end of the mission.
+    assert plan.trigger.startswith("startup") and plan.first_slot + len(plan.slots) - 1 == 60
     assert check_plan(plan) == []
     setpoints = []
     ros.create_subscription(SlotSetpoint, "/relay/setpoint", setpoints.append, 10)
@@ -322,11 +323,19 @@ def test_largest_plan_crosses_the_wire(ros):
         node.stop()
 
 
-def test_replay_and_live_node_make_the_same_plans(ros, planner, tmp_path):
+def test_replay_and_live_node_make_the_same_plans(ros, tmp_path):
     """The same inputs through the live node and through `relay_planner replay` (one engine,
     two doors) give the same plans. Live, the start-up plan is the node's first plan; the
-    replayed bag holds the same scenario with nothing moving."""
-    _, plans = planner
+    replayed bag holds the same scenario with nothing moving. The replay's solves take no
+    time, so its first plan is the whole one: the live node is asked for the same
+    (`anytime: false`)."""
+    node = Node_(extra=["-p", "anytime:=false", "-r", "__node:=relay_planner_once", "-r", "/relay/plan:=/once/plan"])
+    try:
+        plans = []
+        ros.create_subscription(RelayPlan, "/once/plan", plans.append, LATCHED)
+        assert spin_until(ros, lambda: plans, 60), node.text()
+    finally:
+        node.stop()
     live = min(plans, key=lambda p: p.plan_id)
     assert live.trigger == "startup"
     params = tmp_path / "params.yaml"
