@@ -493,3 +493,89 @@ fn make_bag_refuses_options_out_of_range_before_writing() {
         assert!(!out.exists(), "{option}: nothing is written");
     }
 }
+
+/// The `.mcap` file of a bag folder.
+fn mcap_file(bag: &Path) -> PathBuf {
+    std::fs::read_dir(bag)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .find(|p| p.extension().is_some_and(|x| x == "mcap"))
+        .expect("an .mcap file")
+}
+
+/// Offsets of the bodies of the file's chunk records (opcode 0x06), walking the records.
+fn chunk_bodies(bytes: &[u8]) -> Vec<usize> {
+    let mut at = 8; // the magic
+    let mut out = Vec::new();
+    while at + 9 <= bytes.len() {
+        let op = bytes[at];
+        let len = u64::from_le_bytes(bytes[at + 1..at + 9].try_into().unwrap()) as usize;
+        if op == 0x06 {
+            out.push(at + 9);
+        }
+        at += 9 + len;
+    }
+    out
+}
+
+#[test]
+fn damaged_chunks_and_doubled_files_are_refused_not_read() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    let plain = WriterOptions {
+        chunk_compression: ChunkCompression::None,
+        ..WriterOptions::default()
+    };
+    // A flipped byte inside a chunk's messages: the chunk CRC says so.
+    let flipped = make(dir.path(), "flipped", plain);
+    let file = mcap_file(&flipped);
+    let mut bytes = std::fs::read(&file).unwrap();
+    let body = chunk_bodies(&bytes)[0];
+    // Body: start and end time, uncompressed size (u64 each), CRC (u32), compression
+    // string (u32 length + text), records length (u64), then the records.
+    let name_len = u32::from_le_bytes(bytes[body + 28..body + 32].try_into().unwrap()) as usize;
+    let records = body + 32 + name_len + 8;
+    bytes[records + 200] ^= 0x40;
+    std::fs::write(&file, &bytes).unwrap();
+    let e = run(&flipped, &out)
+        .err()
+        .map(|e| e.to_string())
+        .unwrap_or_default();
+    assert!(e.to_lowercase().contains("crc"), "{e}");
+
+    // A chunk whose uncompressed size says 0: its messages would be skipped unseen.
+    let zero = make(dir.path(), "zero", WriterOptions::default());
+    let file = mcap_file(&zero);
+    let mut bytes = std::fs::read(&file).unwrap();
+    let body = chunk_bodies(&bytes)[0];
+    bytes[body + 16..body + 24].copy_from_slice(&0u64.to_le_bytes());
+    std::fs::write(&file, &bytes).unwrap();
+    let e = run(&zero, &out);
+    assert!(
+        e.is_err(),
+        "a damaged chunk was read as {:?}",
+        e.map(|s| s.input_messages())
+    );
+
+    // A file listed twice in metadata.yaml.
+    let twice = make(dir.path(), "twice", WriterOptions::default());
+    let meta = std::fs::read_to_string(twice.join("metadata.yaml")).unwrap();
+    let name = mcap_file(&twice)
+        .file_name()
+        .unwrap()
+        .to_string_lossy()
+        .to_string();
+    let line = meta
+        .lines()
+        .find(|l| l.trim() == format!("- {name}"))
+        .expect("the file in relative_file_paths");
+    let doubled = meta.replacen(line, &format!("{line}\n{line}"), 1);
+    assert_ne!(doubled, meta, "relative_file_paths not found in\n{meta}");
+    std::fs::write(twice.join("metadata.yaml"), doubled).unwrap();
+    let e = run(&twice, &out)
+        .err()
+        .map(|e| e.to_string())
+        .unwrap_or_default();
+    assert!(e.contains("twice") && e.contains(&name), "{e}");
+    assert!(!out.exists() && !partial_path(&out).exists());
+}

@@ -24,6 +24,14 @@ pub enum BagError {
     UnknownStorage { path: PathBuf, storage: String },
     #[error("{path}: unsupported: {what}")]
     Unsupported { path: PathBuf, what: String },
+    #[error("{path}: corrupt: {what}")]
+    Corrupt { path: PathBuf, what: String },
+    #[error("{path}: {what} (limit {limit})")]
+    OverLimit {
+        path: PathBuf,
+        what: String,
+        limit: String,
+    },
     #[error("{path}: not a readable MCAP file: {source}")]
     Mcap {
         path: PathBuf,

@@ -100,6 +100,20 @@ pub fn open(input: &Path) -> Result<Bag, BagError> {
                 .iter()
                 .map(|f| input.join(f))
                 .collect();
+            // A file listed twice would be read twice: every message doubled.
+            if let Some(twice) = files
+                .iter()
+                .enumerate()
+                .find_map(|(i, f)| files[..i].contains(f).then_some(f))
+            {
+                return Err(BagError::Metadata {
+                    path: input.join("metadata.yaml"),
+                    reason: format!(
+                        "relative_file_paths lists {} twice",
+                        twice.strip_prefix(input).unwrap_or(twice).display()
+                    ),
+                });
+            }
             (storage, files, compression)
         } else {
             let mut files: Vec<PathBuf> = std::fs::read_dir(input)
@@ -169,11 +183,7 @@ fn read_file(
 ) -> Result<(Vec<TopicInfo>, Vec<RawMessage>), BagError> {
     let mut bytes = std::fs::read(file).map_err(io(file))?;
     if compression == Compression::File {
-        bytes = zstd::decode_all(bytes.as_slice()).map_err(|source| BagError::Decompress {
-            path: file.to_path_buf(),
-            what: "the file".into(),
-            source,
-        })?;
+        bytes = decompress_bounded(file, &bytes)?;
     }
     match storage {
         Storage::Mcap => reader_mcap::read(file, &bytes),
@@ -199,4 +209,32 @@ fn read_file(
         }
         Storage::Sqlite3 => reader_sqlite::read(file),
     }
+}
+
+/// Largest storage file a zstd-compressed bag may expand to, bytes (4 GiB): the replay holds
+/// a file in memory, and a small file can claim to expand to far more than the machine has.
+pub const MAX_DECOMPRESSED_BYTES: u64 = 4 << 30;
+
+/// `bytes` (a zstd frame) decompressed, refused once past [`MAX_DECOMPRESSED_BYTES`].
+fn decompress_bounded(file: &Path, bytes: &[u8]) -> Result<Vec<u8>, BagError> {
+    use std::io::Read;
+    let failed = |source| BagError::Decompress {
+        path: file.to_path_buf(),
+        what: "the file".into(),
+        source,
+    };
+    let decoder = zstd::stream::read::Decoder::new(bytes).map_err(failed)?;
+    let mut out = Vec::new();
+    decoder
+        .take(MAX_DECOMPRESSED_BYTES + 1)
+        .read_to_end(&mut out)
+        .map_err(failed)?;
+    if out.len() as u64 > MAX_DECOMPRESSED_BYTES {
+        return Err(BagError::OverLimit {
+            path: file.to_path_buf(),
+            what: "the zstd-compressed file expands beyond the decompressed size limit".into(),
+            limit: format!("{MAX_DECOMPRESSED_BYTES} bytes"),
+        });
+    }
+    Ok(out)
 }

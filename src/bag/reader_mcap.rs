@@ -27,7 +27,8 @@ pub fn read(path: &Path, bytes: &[u8]) -> Result<(Vec<TopicInfo>, Vec<RawMessage
         });
     };
     // Channels without messages are only in the summary (when there is one).
-    if let Ok(Some(summary)) = mcap::Summary::read(bytes) {
+    let summary = mcap::Summary::read(bytes).ok().flatten();
+    if let Some(summary) = &summary {
         let mut channels: Vec<_> = summary.channels.values().collect();
         channels.sort_by_key(|c| c.id);
         for c in channels {
@@ -35,7 +36,9 @@ pub fn read(path: &Path, bytes: &[u8]) -> Result<(Vec<TopicInfo>, Vec<RawMessage
         }
     }
     let mut messages = Vec::new();
-    for m in mcap::MessageStream::new(bytes).map_err(err)? {
+    // Chunk CRCs are checked: a flipped bit must not become a moved eavesdropper.
+    let checked = mcap::read::Options::ValidateChunkCrcs.into();
+    for m in mcap::MessageStream::new_with_options(bytes, checked).map_err(err)? {
         let m = m.map_err(err)?;
         add_topic(&m.channel);
         messages.push(RawMessage {
@@ -43,6 +46,21 @@ pub fn read(path: &Path, bytes: &[u8]) -> Result<(Vec<TopicInfo>, Vec<RawMessage
             log_time_ns: m.log_time,
             data: m.data.into_owned(),
         });
+    }
+    // The summary's count, when there is one, is what the file holds: fewer read means
+    // records were skipped (a chunk whose sizes lie, say).
+    if let Some(stats) = summary.as_ref().and_then(|s| s.stats.as_ref()) {
+        if stats.message_count != messages.len() as u64 {
+            return Err(BagError::Corrupt {
+                path: path.to_path_buf(),
+                what: format!(
+                    "{} messages read, but the file's statistics record {}: part of the file \
+                     was skipped",
+                    messages.len(),
+                    stats.message_count
+                ),
+            });
+        }
     }
     Ok((topics, messages))
 }

@@ -392,12 +392,7 @@ pub fn plan_mission_observed(
             obs,
         )?
     };
-    let Finished {
-        name: start,
-        run,
-        slot_iterations,
-    } = finished;
-    finish(s, &ctx, mission, design, start, run, slot_iterations)
+    finish(s, &ctx, mission, design, finished)
 }
 
 /// A cold plan of the proposed design with capped effort, for anytime planning: the
@@ -444,12 +439,7 @@ pub fn plan_mission_capped(
             run_starts(&ctx, starts.into_iter().take(1).collect(), &capped, "", obs)?
         }
     };
-    let Finished {
-        name: start,
-        run,
-        slot_iterations,
-    } = finished;
-    finish(s, &ctx, mission, design, start, run, slot_iterations)
+    finish(s, &ctx, mission, design, finished)
 }
 
 /// The number of slots per coarse slot a cold plan of `slots` slots would use, if any.
@@ -488,20 +478,8 @@ pub fn plan_single_grid(s: &Scenario, obs: &dyn Observer) -> Result<PlanOutcome,
         .into_iter()
         .take(1)
         .collect();
-    let Finished {
-        name,
-        run,
-        slot_iterations,
-    } = run_starts(&ctx, first, &base, "", obs)?;
-    finish(
-        s,
-        &ctx,
-        &mission,
-        Design::Proposed,
-        name,
-        run,
-        slot_iterations,
-    )
+    let finished = run_starts(&ctx, first, &base, "", obs)?;
+    finish(s, &ctx, &mission, Design::Proposed, finished)
 }
 
 /// How a run of `design` proceeds on the mission's grid: the blocks it optimises, the step
@@ -532,10 +510,13 @@ fn finish(
     ctx: &Context,
     mission: &Mission,
     design: Design,
-    start: String,
-    run: algorithm::RunResult,
-    slot_iterations: f64,
+    finished: Finished,
 ) -> Result<PlanOutcome, PlanError> {
+    let Finished {
+        name: start,
+        run,
+        slot_iterations,
+    } = finished;
     let plan = run.iterate.to_plan(ctx).without_negative_zeros();
     let violations = validate_with(s, &plan, mission.final_velocity_mps);
     if !violations.is_empty() {
