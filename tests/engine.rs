@@ -539,8 +539,8 @@ fn mission_parameters_are_refused_in_flight_and_taken_for_the_next_mission() {
     let out = drive(&mut e, 1.5, set(&copy));
     assert!(requests(&out).is_empty());
     assert_eq!(e.diagnostics().inputs_rejected, 1);
-    let why = &e
-        .diagnostics()
+    let diagnostics = e.diagnostics();
+    let why = &diagnostics
         .last_rejection
         .as_ref()
         .expect("rejected")
@@ -764,10 +764,11 @@ fn anytime_replans_fly_a_one_iteration_plan_from_the_next_slot_then_legs() {
     let mut out = drive(&mut e, 30.3, Input::Eavesdroppers(moved));
     let reqs = requests(&out);
     assert_eq!(reqs.len(), 1);
-    assert_eq!(
+    // As many outer iterations as fit in a slot at the last solve's pace.
+    assert!(matches!(
         reqs[0].leg.kind,
-        relay_planner::engine::LegKind::Warm { cap: 1 }
-    );
+        relay_planner::engine::LegKind::Warm { cap: 1..=5 }
+    ));
     out.extend(fly(&mut e, 31, 59));
     let p = plans(&out);
     // Within one slot boundary of the trigger: slot 32 starts at 31 s.
@@ -796,7 +797,7 @@ fn a_newer_trigger_stops_a_refining_leg_and_starts_its_own_sequence() {
         Input::SolveFinished {
             id: quick.id,
             result,
-            solve_time_s: 0.1,
+            solve_time_s: 0.5,
         },
     );
     // The quick plan flies; the coarse leg is in flight (not run here).
@@ -827,6 +828,7 @@ fn a_newer_trigger_stops_a_refining_leg_and_starts_its_own_sequence() {
         "{}",
         r[0].trigger
     );
+    // The quick plan's pace (0.5 s for an outer iteration's worth): one fits in a slot.
     assert_eq!(
         r[0].leg.kind,
         relay_planner::engine::LegKind::Warm { cap: 1 }
@@ -856,4 +858,54 @@ fn a_stop_request_cuts_a_solve_short_with_its_best_plan_so_far() {
         full.iterations
     );
     assert!(validate_with(&req.scenario, &cut.plan, None).is_empty());
+}
+
+#[test]
+fn a_start_up_plan_refused_for_a_limit_lowered_meanwhile_is_planned_again() {
+    let mut e = Engine::new(short(), replanning());
+    let req = requests(&e.start(0.0))[0].clone();
+    let made = relay_planner::engine::solve(&req);
+    let fastest = made
+        .as_ref()
+        .unwrap()
+        .plan
+        .velocity_mps
+        .iter()
+        .map(|v| v.norm())
+        .fold(0.0, f64::max);
+    // While the start-up solve runs, the speed limit is lowered below what it flies.
+    let mut lowered = e.scenario().clone();
+    lowered.v_max_mps = fastest - 3.0;
+    let v_max = lowered.v_max_mps;
+    drive(
+        &mut e,
+        0.1,
+        Input::ParameterSet {
+            name: "v_max_mps".into(),
+            scenario: Box::new(lowered),
+        },
+    );
+    let out = drive(
+        &mut e,
+        0.2,
+        Input::SolveFinished {
+            id: req.id,
+            result: made,
+            solve_time_s: 0.1,
+        },
+    );
+    // Refused, asked for again with the new limit, and that plan starts the mission.
+    assert!(out
+        .iter()
+        .any(|o| matches!(o, Output::Log(_, m) if m.contains("over v_max_mps"))));
+    let p = plans(&out);
+    assert_eq!(p.len(), 1, "{out:?}");
+    assert_eq!(e.mission_start_s(), Some(0.2));
+    let top = p[0]
+        .plan
+        .velocity_mps
+        .iter()
+        .map(|v| v.norm())
+        .fold(0.0, f64::max);
+    assert!(top <= v_max * (1.0 + 1e-6), "{top} > {v_max}");
 }

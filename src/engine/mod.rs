@@ -729,6 +729,10 @@ impl Engine {
         if self.in_flight.is_some() || self.staged.is_some() || self.complete {
             return;
         }
+        if self.mission_start_s.is_none() {
+            self.retry_startup(now_s, out);
+            return;
+        }
         let (Some(cur_slot), Some(cur)) = (self.slot_at(now_s), self.current.as_ref()) else {
             return;
         };
@@ -821,6 +825,26 @@ impl Engine {
                 self.mission_slots,
                 req.trigger
             ),
+        ));
+        out.push(Output::SolveRequested(req));
+    }
+
+    /// Before the mission has a plan: a wanted replan (the start-up solve failed or was
+    /// refused, or an input came while it ran and it was refused) asks for the start-up plan
+    /// again, with the latest parameters and positions, after the minimum interval.
+    fn retry_startup(&mut self, now_s: f64, out: &mut Vec<Output>) {
+        if now_s - self.last_request_s < self.config.min_replan_interval_s {
+            return;
+        }
+        let Some((reason, _)) = self.pending_trigger.take() else {
+            return;
+        };
+        let mission = Mission::from_scenario(&self.wanted);
+        let leg = self.first_leg(reason, true);
+        let req = self.request(now_s, self.wanted.clone(), mission, None, 1, leg);
+        out.push(Output::Log(
+            Level::Info,
+            format!("planning the start-up mission again ({})", req.trigger),
         ));
         out.push(Output::SolveRequested(req));
     }
@@ -971,7 +995,7 @@ impl Engine {
                         req.trigger
                     ),
                 ));
-                self.retry_after_fallback();
+                self.retry_later();
                 return;
             }
         };
@@ -990,7 +1014,7 @@ impl Engine {
                     list.join("; ")
                 ),
             ));
-            self.retry_after_fallback();
+            self.retry_later();
             return;
         }
         self.diag.solver_status = "ok".into();
@@ -1032,14 +1056,23 @@ impl Engine {
         }
     }
 
-    /// While the fallback flies, a failed replan is tried again (cold, after the minimum
-    /// interval): the fallback's slowing down may have made the new limits reachable.
-    fn retry_after_fallback(&mut self) {
+    /// After a failed or refused solve, what has no plan to go on with is tried again
+    /// after the minimum interval: the start-up plan (a parameter set may have lowered a
+    /// limit under it), and a replan while the fallback flies (its slowing down may have made
+    /// the new limits reachable).
+    fn retry_later(&mut self) {
         self.next_leg = None;
-        if self.current.as_ref().is_some_and(|c| c.leg.is_none()) && !self.complete {
-            self.pending_trigger
-                .get_or_insert_with(|| ("retry after the fallback".into(), 0));
+        if self.complete {
+            return;
         }
+        let why = if self.mission_start_s.is_none() {
+            "startup (retry)"
+        } else if self.current.as_ref().is_some_and(|c| c.leg.is_none()) {
+            "retry after the fallback"
+        } else {
+            return;
+        };
+        self.pending_trigger.get_or_insert_with(|| (why.into(), 0));
     }
 
     fn publish(&mut self, active: ActivePlan, out: &mut Vec<Output>) {
