@@ -753,6 +753,17 @@ pub fn validate_scenario(s: &Scenario) -> Result<(), ParamsError> {
             "needs at least one eavesdropper [x1, y1]",
         ));
     }
+    let n = s.eavesdroppers_xy_m.len();
+    if n > crate::model::scenario::MAX_EAVESDROPPERS {
+        return Err(invalid(
+            eavesdroppers,
+            ParamValue::String(format!("{n} eavesdroppers")),
+            format!(
+                "at most {} eavesdroppers",
+                crate::model::scenario::MAX_EAVESDROPPERS
+            ),
+        ));
+    }
     if !s
         .eavesdroppers_xy_m
         .iter()
@@ -1153,14 +1164,31 @@ mod tests {
     #[test]
     fn a_parameter_file_with_very_long_lines_is_written() {
         let mut s = Scenario::paper();
-        s.eavesdroppers_xy_m = (0..10_000)
-            .map(|k| Vector2::new(f64::from(k), -123.456_789))
-            .collect();
+        s.frame_id = "f".repeat(70_000);
         let yaml = to_yaml(&s, NODE_NAME);
         let longest = yaml.lines().map(str::len).max().unwrap_or(0);
         assert!(longest > 65_535, "{longest}");
         let back = parse_scenario(&yaml, "written").expect("reads back");
-        assert_eq!(back.eavesdroppers_xy_m.len(), 10_000);
+        assert_eq!(back.frame_id.len(), 70_000);
+    }
+
+    #[test]
+    fn too_many_eavesdroppers_are_refused_with_the_count_and_the_limit() {
+        let mut s = Scenario::paper();
+        s.eavesdroppers_xy_m = (0..10_000)
+            .map(|k| Vector2::new(f64::from(k), -123.456_789))
+            .collect();
+        let e = parse_scenario(&to_yaml(&s, NODE_NAME), "many")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("eavesdroppers_xy_m") && e.contains("10000") && e.contains("at most 64"),
+            "{e}"
+        );
+        assert!(
+            e.len() < 300,
+            "the message names the count, not the list: {e}"
+        );
     }
 
     /// Each declared bound is the validator's: its edge is refused, just inside is taken.

@@ -172,6 +172,15 @@ fn failed_solves_and_bad_inputs_keep_the_current_plan() {
         .iter()
         .any(|o| matches!(o, Output::Log(_, m) if m.contains("rejected"))));
     assert_eq!(e.diagnostics().inputs_rejected, 1);
+    // 10,000 eavesdroppers: refused at once with the count and the limit, not planned for.
+    let crowd: Vec<_> = (0..10_000)
+        .map(|k| Vector2::new(f64::from(k), 0.0))
+        .collect();
+    let out = e.handle(2.25, Input::Eavesdroppers(crowd));
+    assert!(requests(&out).is_empty());
+    let why = e.diagnostics().last_rejection.expect("rejected").reason;
+    assert!(why.contains("10000") && why.contains("64"), "{why}");
+    assert_eq!(e.diagnostics().inputs_rejected, 2);
     let out = e.handle(2.3, Input::Source(Vector2::new(-300.0, 400.0)));
     let Some(Output::SolveRequested(req)) = out
         .iter()

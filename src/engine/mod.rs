@@ -634,6 +634,15 @@ impl Engine {
         ps: Vec<Vector2<f64>>,
         out: &mut Vec<Output>,
     ) {
+        if ps.len() > crate::model::scenario::MAX_EAVESDROPPERS {
+            let reason = format!(
+                "{} positions, more than the limit of {} eavesdroppers",
+                ps.len(),
+                crate::model::scenario::MAX_EAVESDROPPERS
+            );
+            self.reject(now_s, what, reason, out);
+            return;
+        }
         if ps.is_empty()
             || ps
                 .iter()

@@ -229,9 +229,11 @@ def test_moved_eavesdropper_replans_from_the_current_slot(ros, planner):
     spin_until(ros, lambda: setpoints, 5)
     t_sent = time.time()
     pub.publish(msg)
-    assert spin_until(ros, lambda: newest(plans).plan_id > before, 30), node.text()
+    # The first plan answering the move (a start-up leg may land first).
+    answer = lambda: [p for p in plans if p.plan_id > before and p.trigger.startswith("eavesdroppers moved")]
+    assert spin_until(ros, answer, 30), node.text()
     latency = time.time() - t_sent
-    plan = newest(plans)
+    plan = answer()[0]
     assert plan.trigger.startswith("eavesdroppers moved"), plan.trigger
     assert "350.0 m" in plan.trigger
     # Published at the boundary of its first slot: that slot's setpoint comes from it.
@@ -261,8 +263,10 @@ def test_parameters_list_get_set(ros, planner):
     good = Parameter(name="c2", value=ParameterValue(type=ParameterType.PARAMETER_DOUBLE, double_value=2300.0))
     r = call(ros, SetParameters, "/relay_planner/set_parameters", SetParameters.Request(parameters=[good]))
     assert r.results[0].successful, r.results[0].reason
-    assert spin_until(ros, lambda: newest(plans).plan_id > before, 30), node.text()
-    assert newest(plans).trigger == "parameter c2"
+    # The first plan answering the set (an earlier sequence's leg may land first).
+    answer = lambda: [p for p in plans if p.plan_id > before and p.trigger.startswith("parameter c2")]
+    assert spin_until(ros, answer, 30), node.text()
+    assert answer()[0].trigger == "parameter c2"
 
 
 def test_replan_service_answers(ros, planner):
@@ -270,8 +274,9 @@ def test_replan_service_answers(ros, planner):
     before = newest(plans).plan_id
     r = call(ros, Trigger, "/relay_planner/replan", Trigger.Request())
     assert r.success, r.message
-    assert spin_until(ros, lambda: newest(plans).plan_id > before, 30), node.text()
-    assert newest(plans).trigger == "service"
+    answer = lambda: [p for p in plans if p.plan_id > before and p.trigger.startswith("service")]
+    assert spin_until(ros, answer, 30), node.text()
+    assert answer()[0].trigger == "service"
 
 
 def test_sim_time_follows_the_clock(ros):
