@@ -390,6 +390,12 @@ fn time_breakdown(profile: &Profile) -> Vec<String> {
 
 fn cmd_plan(a: PlanArgs) -> Result<(), CliError> {
     let s = scenario(&a.scenario)?;
+    if let Some(dir) = &a.out {
+        crate::output::check_writable_dir(dir).map_err(|source| CliError::Io {
+            path: dir.clone(),
+            source,
+        })?;
+    }
     let (out, secs, profile) = profiled_plan(&s, a.design)?;
     let violations: Vec<String> = validate(&s, &out.plan)
         .iter()
@@ -527,6 +533,12 @@ fn cmd_table(a: TableArgs) -> Result<(), CliError> {
 
 fn cmd_sweep(a: SweepArgs) -> Result<(), CliError> {
     let base = scenario(&a.scenario)?;
+    if let Some(dir) = &a.out {
+        crate::output::check_writable_dir(dir).map_err(|source| CliError::Io {
+            path: dir.clone(),
+            source,
+        })?;
+    }
     let bar = progress((a.powers_dbm.len() * 3) as u64);
     let mut rows = Vec::new();
     for &p in &a.powers_dbm {

@@ -402,6 +402,41 @@ pub fn write_outputs(
     Ok(())
 }
 
+/// Checks, before any work, that files can be written in `dir` (created if missing): a
+/// probe file is created there and removed. A run that could not keep its results is
+/// refused before it starts, not after.
+pub fn check_writable_dir(dir: &Path) -> io::Result<()> {
+    fs::create_dir_all(dir)?;
+    let probe = dir.join(format!(".relay_planner-probe-{}", std::process::id()));
+    fs::OpenOptions::new()
+        .write(true)
+        .create_new(true)
+        .open(&probe)?;
+    fs::remove_file(&probe)
+}
+
+/// As [`check_writable_dir`] for the file `path`: its folder must exist (it is not created)
+/// and take a new file, and `path` must not be a folder.
+pub fn check_writable_file(path: &Path) -> io::Result<()> {
+    if path.is_dir() {
+        return Err(io::Error::new(
+            io::ErrorKind::IsADirectory,
+            "is a folder, not a file",
+        ));
+    }
+    let dir = match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p,
+        _ => Path::new("."),
+    };
+    if !dir.is_dir() {
+        return Err(io::Error::new(
+            io::ErrorKind::NotFound,
+            format!("no folder {}", dir.display()),
+        ));
+    }
+    check_writable_dir(dir)
+}
+
 /// Writes `bytes` to `<target>.tmp`, flushes it to disk and renames it over `target` (atomic
 /// on one file system). The temporary file is removed if any step fails.
 fn write_atomically(target: &Path, bytes: &[u8]) -> io::Result<()> {

@@ -579,3 +579,29 @@ fn damaged_chunks_and_doubled_files_are_refused_not_read() {
     assert!(e.contains("twice") && e.contains(&name), "{e}");
     assert!(!out.exists() && !partial_path(&out).exists());
 }
+
+#[test]
+fn an_unwritable_dump_is_refused_before_the_replay() {
+    let dir = tempfile::tempdir().unwrap();
+    let input = make(dir.path(), "in", WriterOptions::default());
+    let out = dir.path().join("out");
+    for dump in [
+        dir.path().join("no such folder").join("dump.json"),
+        dir.path().to_path_buf(),
+    ] {
+        let e = replay(&ReplayOptions {
+            input: input.clone(),
+            output: out.clone(),
+            scenario: scenario(),
+            remaps: Vec::new(),
+            dump_json: Some(dump.clone()),
+            verbose: false,
+        })
+        .err()
+        .map(|e| e.to_string())
+        .unwrap_or_default();
+        assert!(e.contains(&dump.display().to_string()), "{e}");
+        // Refused before anything was written.
+        assert!(!out.exists() && !partial_path(&out).exists());
+    }
+}

@@ -451,3 +451,24 @@ fn convergence_figure_names_every_run_and_both_axes() {
     }
     assert!(convergence_svg(&[], "empty").unwrap().contains("<text"));
 }
+
+#[test]
+fn output_folders_are_checked_before_the_work() {
+    let dir = tempfile::tempdir().unwrap();
+    let fresh = dir.path().join("a").join("b");
+    relay_planner::output::check_writable_dir(&fresh).expect("created and writable");
+    assert!(fresh.is_dir());
+    assert_eq!(
+        std::fs::read_dir(&fresh).unwrap().count(),
+        0,
+        "the probe is removed"
+    );
+    // A folder under a file cannot be made.
+    let file = dir.path().join("file");
+    std::fs::write(&file, b"x").unwrap();
+    assert!(relay_planner::output::check_writable_dir(&file.join("sub")).is_err());
+    // A file needs its folder, and is not a folder itself.
+    assert!(relay_planner::output::check_writable_file(&dir.path().join("x.json")).is_ok());
+    assert!(relay_planner::output::check_writable_file(&dir.path().join("no/x.json")).is_err());
+    assert!(relay_planner::output::check_writable_file(dir.path()).is_err());
+}

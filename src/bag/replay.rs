@@ -446,6 +446,10 @@ impl Driver {
 /// Replays `opts.input` into `opts.output` (written as `OUTPUT.partial/`, then renamed).
 pub fn replay(opts: &ReplayOptions) -> Result<ReplaySummary, BagError> {
     let t0 = Instant::now();
+    // Outputs are checked first: a replay whose JSON could not be written is not run.
+    if let Some(path) = &opts.dump_json {
+        crate::output::check_writable_file(path).map_err(io(path))?;
+    }
     let bag = open(&opts.input)?;
     let mut summary = ReplaySummary {
         output: opts.output.clone(),
