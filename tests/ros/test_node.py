@@ -176,7 +176,10 @@ def planner(ros):
 
 
 def test_graph_names_and_types(ros, planner):
-    assert ("relay_planner", "/") in ros.get_node_names_and_namespaces()
+    # The graph is learnt asynchronously (ros_discovery_info): the quick start-up plan can
+    # arrive before it, so wait for the node as `ros2 node list` users do.
+    named = lambda: ("relay_planner", "/") in ros.get_node_names_and_namespaces()
+    assert spin_until(ros, named, 10), ros.get_node_names_and_namespaces()
     topics = dict(ros.get_topic_names_and_types())
     expected = {
         "/relay/plan": "relay_planner/msg/RelayPlan",
@@ -190,6 +193,9 @@ def test_graph_names_and_types(ros, planner):
         "/relay/uav/odometry": "nav_msgs/msg/Odometry",
         "/rosout": "rcl_interfaces/msg/Log",
     }
+    present = lambda: all(ty in dict(ros.get_topic_names_and_types()).get(n, []) for n, ty in expected.items())
+    spin_until(ros, present, 10)
+    topics = dict(ros.get_topic_names_and_types())
     for name, ty in expected.items():
         assert ty in topics.get(name, []), f"{name}: {topics.get(name)}"
     services = dict(ros.get_service_names_and_types())
