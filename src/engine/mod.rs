@@ -405,8 +405,8 @@ impl Engine {
         if self.instant_solves {
             return Leg::first(reason, cold, false, s.replan_max_iterations, u32::MAX);
         }
-        // Outer iterations that fit in one slot's lead at the last solve's pace (all of
-        // them when solves report no time, as the replay's do).
+        // Outer iterations that fit in one slot's lead at the last solve's pace (before any
+        // solve has reported, the cap alone).
         let per_iteration_s = LEAD_MARGIN * self.pace_s;
         let fits = if per_iteration_s > 0.0 {
             (s.slot_s / per_iteration_s)
@@ -1125,14 +1125,17 @@ impl Engine {
         }
         if let Some(st) = self.staged.take() {
             if st.leg.is_none() && st.first_slot < k {
-                // A fallback the door ticked past: from the slot that begins now.
-                let name = st
-                    .trigger
-                    .trim_start_matches("fallback: parameter ")
-                    .to_string();
-                if let Some(fb) = self.fallback_at(k, &name) {
+                // A fallback the door ticked past: the same, from the slot that begins now.
+                if let Some(fb) = self.fallback_at(k, "") {
                     self.next_plan_id += 1;
-                    self.publish(fb, out);
+                    self.publish(
+                        ActivePlan {
+                            trigger: st.trigger,
+                            status: st.status,
+                            ..fb
+                        },
+                        out,
+                    );
                 }
             } else if st.first_slot == k {
                 self.late_factor = 1;
