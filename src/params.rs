@@ -19,7 +19,7 @@ use nalgebra::Vector2;
 use serde_yaml_ng::{Mapping, Value};
 use thiserror::Error;
 
-use crate::model::Scenario;
+use crate::model::{limits, Scenario};
 
 /// The node name whose section a parameter file is read from (besides the `/**` wildcard).
 pub const NODE_NAME: &str = "relay_planner";
@@ -649,10 +649,33 @@ fn positive(name: &str, x: f64) -> Result<(), ParamsError> {
 }
 
 fn finite_xy(name: &str, p: &Vector2<f64>) -> Result<(), ParamsError> {
-    if p.iter().all(|c| c.is_finite()) {
-        Ok(())
-    } else {
-        Err(invalid(name, xy(p), "must be finite"))
+    if !p.iter().all(|c| c.is_finite()) {
+        return Err(invalid(name, xy(p), "must be finite"));
+    }
+    if p.amax() > limits::MAX_COORDINATE_M {
+        let reason = format!(
+            "must lie within {} m of the origin in x and y",
+            format_double(limits::MAX_COORDINATE_M)
+        );
+        return Err(invalid(name, xy(p), reason));
+    }
+    Ok(())
+}
+
+/// Finite, and within the physics range of `name` ([`limits::PHYSICS_RANGES`]) if it has one.
+fn in_range(name: &str, x: f64) -> Result<(), ParamsError> {
+    finite(name, x)?;
+    match limits::physics_range(name) {
+        Some((lo, hi)) if !(lo..=hi).contains(&x) => Err(invalid(
+            name,
+            ParamValue::Double(x),
+            format!(
+                "must be from {} to {}",
+                format_double(lo),
+                format_double(hi)
+            ),
+        )),
+        _ => Ok(()),
     }
 }
 
@@ -678,6 +701,8 @@ pub enum Bounds {
     Positive,
     /// Finite and at least this.
     AtLeast(f64),
+    /// From `min` to `max`, inclusive (the physics ranges of [`limits::PHYSICS_RANGES`]).
+    Range { min: f64, max: f64 },
     /// An integer from `min` to `max`.
     Integer { min: i64, max: i64 },
     /// A finite value, or `+inf` for "no cap".
@@ -688,6 +713,9 @@ pub enum Bounds {
 
 /// The [`Bounds`] of parameter `name`.
 pub fn bounds(name: &str) -> Bounds {
+    if let Some((min, max)) = limits::physics_range(name) {
+        return Bounds::Range { min, max };
+    }
     match name {
         "horizon_s"
         | "slot_s"
@@ -719,12 +747,11 @@ pub fn bounds(name: &str) -> Bounds {
 /// `slot_s` is reported as such rather than as a bad `horizon_s`.
 pub fn validate_scenario(s: &Scenario) -> Result<(), ParamsError> {
     positive("horizon_s", s.horizon_s)?;
-    positive("slot_s", s.slot_s)?;
-    positive("altitude_m", s.altitude_m)?;
-    positive("bandwidth_hz", s.bandwidth_hz)?;
-    // dBm and dB values are logarithms: any finite number is a valid power or gain.
-    finite("noise_power_dbm", s.noise_power_dbm)?;
-    finite("reference_gain_db", s.reference_gain_db)?;
+    in_range("slot_s", s.slot_s)?;
+    in_range("altitude_m", s.altitude_m)?;
+    in_range("bandwidth_hz", s.bandwidth_hz)?;
+    in_range("noise_power_dbm", s.noise_power_dbm)?;
+    in_range("reference_gain_db", s.reference_gain_db)?;
     finite("ground_path_loss_constant", s.ground_path_loss_constant)?;
     if s.ground_path_loss_constant < 0.0 {
         return Err(invalid(
@@ -733,14 +760,14 @@ pub fn validate_scenario(s: &Scenario) -> Result<(), ParamsError> {
             "must not be negative",
         ));
     }
-    positive("ground_path_loss_exponent", s.ground_path_loss_exponent)?;
-    finite("source_power_avg_dbm", s.source_power_avg_dbm)?;
-    finite("relay_power_avg_dbm", s.relay_power_avg_dbm)?;
-    positive("v_max_mps", s.v_max_mps)?;
-    positive("a_max_mps2", s.a_max_mps2)?;
+    in_range("ground_path_loss_exponent", s.ground_path_loss_exponent)?;
+    in_range("source_power_avg_dbm", s.source_power_avg_dbm)?;
+    in_range("relay_power_avg_dbm", s.relay_power_avg_dbm)?;
+    in_range("v_max_mps", s.v_max_mps)?;
+    in_range("a_max_mps2", s.a_max_mps2)?;
     positive("c1", s.c1)?;
     positive("c2", s.c2)?;
-    positive("gravity_mps2", s.gravity_mps2)?;
+    in_range("gravity_mps2", s.gravity_mps2)?;
     finite_xy("start_xy_m", &s.start_xy_m)?;
     finite_xy("final_xy_m", &s.final_xy_m)?;
     finite_xy("source_xy_m", &s.source_xy_m)?;
@@ -754,14 +781,11 @@ pub fn validate_scenario(s: &Scenario) -> Result<(), ParamsError> {
         ));
     }
     let n = s.eavesdroppers_xy_m.len();
-    if n > crate::model::scenario::MAX_EAVESDROPPERS {
+    if n > limits::MAX_EAVESDROPPERS {
         return Err(invalid(
             eavesdroppers,
             ParamValue::String(format!("{n} eavesdroppers")),
-            format!(
-                "at most {} eavesdroppers",
-                crate::model::scenario::MAX_EAVESDROPPERS
-            ),
+            format!("at most {} eavesdroppers", limits::MAX_EAVESDROPPERS),
         ));
     }
     if !s
@@ -774,6 +798,20 @@ pub fn validate_scenario(s: &Scenario) -> Result<(), ParamsError> {
             eavesdroppers,
             flat_points(&s.eavesdroppers_xy_m),
             "must be finite",
+        ));
+    }
+    if s.eavesdroppers_xy_m
+        .iter()
+        .any(|p| p.amax() > limits::MAX_COORDINATE_M)
+    {
+        let reason = format!(
+            "must lie within {} m of the origin in x and y",
+            format_double(limits::MAX_COORDINATE_M)
+        );
+        return Err(invalid(
+            eavesdroppers,
+            flat_points(&s.eavesdroppers_xy_m),
+            reason,
         ));
     }
     positive("tolerance", s.tolerance)?;
@@ -819,6 +857,17 @@ pub fn validate_scenario(s: &Scenario) -> Result<(), ParamsError> {
             format!(
                 "is not a whole number of slots of slot_s = {} ({slots} slots)",
                 format_double(s.slot_s)
+            ),
+        ));
+    }
+    if whole > limits::MAX_SLOTS as f64 {
+        return Err(invalid(
+            "horizon_s",
+            ParamValue::Double(s.horizon_s),
+            format!(
+                "is {whole} slots of slot_s = {}, more than the limit of {} slots",
+                format_double(s.slot_s),
+                limits::MAX_SLOTS
             ),
         ));
     }
@@ -1213,6 +1262,26 @@ mod tests {
                 Bounds::Integer { min, .. } => {
                     assert!(set(ParamValue::Integer(min - 1)).is_err(), "{}", info.name);
                     assert!(set(ParamValue::Integer(min)).is_ok(), "{}", info.name);
+                }
+                Bounds::Range { min, max } => {
+                    for bad in [
+                        min - 1e-6 * min.abs().max(1.0),
+                        max + 1e-6 * max.abs().max(1.0),
+                    ] {
+                        let e = set(ParamValue::Double(bad)).expect_err(info.name);
+                        assert!(e.to_string().contains(info.name), "{e}");
+                    }
+                    for good in [min, max] {
+                        // An edge may still break a rule that ties parameters together
+                        // (the final point out of reach at the slowest v_max_mps).
+                        if let Err(e) = set(ParamValue::Double(good)) {
+                            assert!(
+                                !e.to_string().contains("must be from"),
+                                "{}: {e}",
+                                info.name
+                            );
+                        }
+                    }
                 }
                 Bounds::NonEmpty => assert!(set(ParamValue::String(" ".into())).is_err()),
                 Bounds::FiniteOrInfinity => {

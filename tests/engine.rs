@@ -485,6 +485,40 @@ fn the_ledger_travels_with_every_plan_and_a_new_mission_clears_it() {
     );
 }
 
+/// Odometry is checked against the envelope (`model::limits`): far faster than the speed
+/// limit is refused with the speed and the limit; a little over it (a gust, estimator
+/// noise) is taken, and the replan starts at the limit on the same heading.
+#[test]
+fn odometry_over_the_speed_limit_is_refused_or_brought_to_the_limit() {
+    let mut e = Engine::new(short(), replanning());
+    start(&mut e);
+    let v_max = short().v_max_mps;
+    let position = Vector2::new(-380.0, -200.0);
+    e.handle(
+        2.1,
+        Input::Odometry {
+            position,
+            velocity: Vector2::new(1.0e5, 0.0),
+        },
+    );
+    let why = e.diagnostics().last_rejection.expect("rejected").reason;
+    assert!(why.contains("100000.000 m/s") && why.contains("44.000 m/s"), "{why}");
+    e.handle(
+        2.2,
+        Input::Odometry {
+            position,
+            velocity: Vector2::new(0.0, 1.05 * v_max),
+        },
+    );
+    assert_eq!(e.diagnostics().inputs_rejected, 1, "a small excess is no rejection");
+    let out = e.handle(2.3, Input::Source(Vector2::new(-300.0, 400.0)));
+    let req = requests(&out).into_iter().next().expect("a replan").clone();
+    let v0 = req.mission.start_velocity_mps.expect("from odometry");
+    assert!((v0.norm() - v_max).abs() < 1e-9 && v0.x == 0.0, "{v0:?}");
+    let plan = relay_planner::engine::solve(&req).expect("a plan from the limit");
+    assert!(validate_with(&req.scenario, &plan.plan, req.mission.final_velocity_mps).is_empty());
+}
+
 fn requests(out: &[Output]) -> Vec<&relay_planner::engine::SolveRequest> {
     out.iter()
         .filter_map(|o| match o {

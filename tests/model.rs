@@ -147,6 +147,17 @@ fn validate_names_every_violated_constraint() {
     p.relay_power_w[1] = f64::NAN;
     assert!(has(&p, &|v| matches!(v, Violation::NonFinite(_))));
 
+    // A scenario outside the envelope (built directly, past the parameter checks): at a
+    // vanishing gravity the propulsion energy is infinite, and such a plan is never valid.
+    let mut s3 = s.clone();
+    s3.gravity_mps2 = 1e-300;
+    let e = validate(&s3, &good);
+    assert!(
+        e.iter().any(|v| matches!(v, Violation::Evaluation { .. })),
+        "{e:?}"
+    );
+    assert!(e.iter().any(|v| v.to_string().contains("not a finite")), "{e:?}");
+
     let mut p = good;
     p.receive_fraction.pop();
     assert!(has(&p, &|v| matches!(v, Violation::Shape(_))));

@@ -55,7 +55,7 @@ fn two_eavesdroppers_with_caps() -> Scenario {
     s.relay_power_peak_dbm = Some(-3.5);
     s.tolerance = 1.0e-7;
     s.c1 = 9.26e-4;
-    s.bandwidth_hz = 1.5e20;
+    s.bandwidth_hz = 1.5e10;
     s.max_iterations = 7;
     s.multi_start = false;
     s
@@ -170,7 +170,7 @@ fn to_yaml_writes_doubles_as_doubles() {
             "horizon_s: 300.0 ",
             "tolerance: 1.0e-7 ",
             "c1: 0.000926 ",
-            "bandwidth_hz: 1.5e+20 ",
+            "bandwidth_hz: 15000000000.0 ",
             "eavesdroppers_xy_m: [300.0, -300.0, -120.5, 250.25] ",
             "max_iterations: 7 ",
             "multi_start: false ",
@@ -200,7 +200,7 @@ fn negative_slot_is_rejected() {
     let message = error_of("slot_s: -1");
     assert_mentions(
         &message,
-        &["test.yaml", "parameter 'slot_s'", "-1", "positive"],
+        &["test.yaml", "parameter 'slot_s'", "-1", "from 0.01 to 60"],
     );
 }
 
@@ -507,7 +507,7 @@ fn overrides_are_validated_together() {
     let message = apply_overrides(&Scenario::paper(), &bad)
         .expect_err("negative")
         .to_string();
-    assert_mentions(&message, &["slot_s", "-2.0", "positive"]);
+    assert_mentions(&message, &["slot_s", "-2.0", "from 0.01 to 60"]);
 }
 
 #[test]
@@ -557,4 +557,34 @@ fn param_value_display_is_yaml() {
     ] {
         assert_eq!(parse_param_value(&value.to_string()), value);
     }
+}
+
+/// The operating envelope (`model::limits`): physics outside the model's ranges, positions
+/// beyond the coordinate limit and missions of too many slots are refused before any work,
+/// naming the parameter, the value and the limit.
+#[test]
+fn the_envelope_refuses_what_the_model_cannot_describe() {
+    for (body, parts) in [
+        ("slot_s: 1.0e-300", &["'slot_s'", "1.0e-300", "from 0.01 to 60"][..]),
+        ("gravity_mps2: 1.0e-300", &["'gravity_mps2'", "from 0.1 to 100"]),
+        ("v_max_mps: 1.0e+12", &["'v_max_mps'", "from 1.0 to 300"]),
+        ("reference_gain_db: 300.0", &["'reference_gain_db'", "300", "to 0.0"]),
+        (
+            "horizon_s: 1.0e+9",
+            &["'horizon_s'", "1000000000 slots", "limit of 3600 slots"],
+        ),
+        (
+            "source_xy_m: [1.0e+7, 0.0]",
+            &["'source_xy_m'", "10000000.0", "within 1000000.0 m"],
+        ),
+        (
+            "eavesdroppers_xy_m: [0.0, 0.0, 0.0, -2.0e+6]",
+            &["'eavesdroppers_xy_m'", "within 1000000.0 m"],
+        ),
+    ] {
+        assert_mentions(&error_of(body), parts);
+    }
+    // The edges themselves are inside.
+    assert!(parse_scenario(&node_file("horizon_s: 3600.0"), "t.yaml").is_ok());
+    assert!(parse_scenario(&node_file("gravity_mps2: 0.1"), "t.yaml").is_ok());
 }

@@ -28,6 +28,7 @@ use nalgebra::Vector2;
 pub use ledger::{remaining_average_w, Ledger};
 pub use leg::{Leg, LegKind};
 
+use crate::model::limits::{MAX_COORDINATE_M, MAX_EAVESDROPPERS, ODOMETRY_SPEED_FACTOR};
 use crate::model::scenario::w_to_dbm;
 use crate::model::validate::validate_with;
 use crate::model::{evaluate, Evaluation, Plan, Scenario};
@@ -88,9 +89,6 @@ const LEAD_MARGIN: f64 = 1.5;
 const MAX_LEAD_SLOTS: u32 = 1000;
 /// Most slots a cold leg's anchor moves later to find a coarse grid.
 const MAX_ANCHOR_SHIFT: u32 = 4;
-
-/// Largest coordinate accepted from an input, m (anything larger is a unit or frame error).
-pub const MAX_COORDINATE_M: f64 = 1.0e6;
 
 /// What the engine is told.
 #[derive(Debug, Clone, PartialEq)]
@@ -439,11 +437,25 @@ impl Engine {
             Input::Destination(p) => self.position_input(now_s, "destination", vec![p], &mut out),
             Input::Eavesdroppers(ps) => self.position_input(now_s, "eavesdroppers", ps, &mut out),
             Input::Odometry { position, velocity } => {
-                if finite(&position) && finite(&velocity) && position.amax() < MAX_COORDINATE_M {
-                    self.odometry = Some((position, velocity));
-                } else {
-                    let reason = format!("non-finite or out of range ({position:?}, {velocity:?})");
+                let max_speed = ODOMETRY_SPEED_FACTOR * self.wanted.v_max_mps;
+                if !(finite(&position) && finite(&velocity)) {
+                    let reason = format!("non-finite ({position:?}, {velocity:?})");
                     self.reject(now_s, "odometry", reason, &mut out);
+                } else if position.amax() > MAX_COORDINATE_M {
+                    let reason = format!(
+                        "position ({}, {}) m beyond the limit of {MAX_COORDINATE_M} m",
+                        position.x, position.y
+                    );
+                    self.reject(now_s, "odometry", reason, &mut out);
+                } else if velocity.norm() > max_speed {
+                    let reason = format!(
+                        "speed {:.3} m/s above the limit of {max_speed:.3} m/s \
+                         ({ODOMETRY_SPEED_FACTOR} v_max_mps)",
+                        velocity.norm()
+                    );
+                    self.reject(now_s, "odometry", reason, &mut out);
+                } else {
+                    self.odometry = Some((position, velocity));
                 }
             }
             Input::ParameterSet { name, scenario } => {
@@ -634,20 +646,16 @@ impl Engine {
         ps: Vec<Vector2<f64>>,
         out: &mut Vec<Output>,
     ) {
-        if ps.len() > crate::model::scenario::MAX_EAVESDROPPERS {
+        if ps.len() > MAX_EAVESDROPPERS {
             let reason = format!(
                 "{} positions, more than the limit of {} eavesdroppers",
                 ps.len(),
-                crate::model::scenario::MAX_EAVESDROPPERS
+                MAX_EAVESDROPPERS
             );
             self.reject(now_s, what, reason, out);
             return;
         }
-        if ps.is_empty()
-            || ps
-                .iter()
-                .any(|p| !finite(p) || p.amax() >= MAX_COORDINATE_M)
-        {
+        if ps.is_empty() || ps.iter().any(|p| !finite(p) || p.amax() > MAX_COORDINATE_M) {
             let reason = format!(
                 "{} position(s), non-finite, empty or beyond {MAX_COORDINATE_M} m",
                 ps.len()
@@ -791,7 +799,9 @@ impl Engine {
             // Odometry extrapolated to the end of the current slot.
             let t_end = start + k as f64 * self.wanted.slot_s;
             q = pos + vel * (t_end - now_s).max(0.0);
-            v = vel;
+            // A measured speed a little over the limit (a gust, the estimator's noise) is
+            // no state a plan can start from: start at the limit, same heading.
+            v = vel * (self.wanted.v_max_mps / vel.norm().max(1e-300)).min(1.0);
             from_plan = false;
         }
         let mut s = self.wanted.clone();

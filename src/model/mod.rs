@@ -4,6 +4,7 @@
 pub mod channel;
 pub mod energy;
 pub mod evaluate;
+pub mod limits;
 pub mod plan;
 pub mod scenario;
 pub mod validate;

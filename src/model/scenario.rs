@@ -83,10 +83,6 @@ pub struct Scenario {
     pub anytime: bool,
 }
 
-/// Most eavesdroppers a scenario may hold (parameter files, sets and the topic alike): each
-/// adds constraints to every slot of every subproblem, and the worst one counts.
-pub const MAX_EAVESDROPPERS: usize = 64;
-
 /// dBm to W.
 pub fn dbm_to_w(dbm: f64) -> f64 {
     10f64.powf(dbm / 10.0) * 1e-3

@@ -51,6 +51,9 @@ pub enum Violation {
     Causality { n: usize, deficit_bits: f64 },
     /// Zero speed: the propulsion model (fixed wing) is undefined.
     Stall { n: usize },
+    /// The model's energy, secrecy or SEE of the plan is not a finite number (a positive one,
+    /// for the energy): the plan is outside what the model describes.
+    Evaluation { energy_j: f64, secrecy_bits: f64 },
 }
 
 impl fmt::Display for Violation {
@@ -86,6 +89,14 @@ impl fmt::Display for Violation {
                 n + 1
             ),
             Violation::Stall { n } => write!(f, "zero speed at v[{n}]"),
+            Violation::Evaluation {
+                energy_j,
+                secrecy_bits,
+            } => write!(
+                f,
+                "the model gives energy {energy_j} J and secrecy {secrecy_bits} bit: \
+                 not a finite, positive energy and a finite secrecy"
+            ),
         }
     }
 }
@@ -247,6 +258,13 @@ pub fn validate_with(
             });
         }
         buffer = f.buffer_bits;
+    }
+    let (energy_j, secrecy_bits) = (eval.energy_j, eval.secrecy_bits);
+    if !(energy_j.is_finite() && energy_j > 0.0 && secrecy_bits.is_finite()) {
+        out.push(Violation::Evaluation {
+            energy_j,
+            secrecy_bits,
+        });
     }
     out
 }

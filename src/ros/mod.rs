@@ -413,7 +413,12 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
     // With simulated time the mission starts at the first /clock.
     while use_sim_time && sim_now.is_none() {
         tokio::select! {
-            Some(Ok((c, _))) = next_if_some(&mut clock_stream) => sim_now = Some(c.clock.as_secs_f64()),
+            Some(Ok((c, _))) = next_if_some(&mut clock_stream) => {
+                match clock_in_range(c.clock.as_secs_f64(), scenario.horizon_s) {
+                    Ok(t) => sim_now = Some(t),
+                    Err(e) => log(&node, Level::Warn, &e),
+                }
+            }
             _ = &mut shutdown => return Ok(()),
         }
     }
@@ -493,7 +498,10 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
                 continue;
             }
             Some(c) = next_if_some(&mut clock_stream) => match c {
-                Ok((c, _)) => { sim_now = Some(c.clock.as_secs_f64()); Input::Tick }
+                Ok((c, _)) => match clock_in_range(c.clock.as_secs_f64(), scenario.horizon_s) {
+                    Ok(t) => { sim_now = Some(t); Input::Tick }
+                    Err(e) => { log(&node, Level::Warn, &e); continue }
+                },
                 Err(e) => { log(&node, Level::Warn, &format!("/clock: {e:?}")); continue }
             },
             Some((id, result, secs)) = solve_rx.recv() => Input::SolveFinished { id, result, solve_time_s: secs },
@@ -634,5 +642,34 @@ fn lower_this_thread_priority() {
     unsafe {
         let tid = libc::gettid();
         libc::setpriority(libc::PRIO_PROCESS, tid as libc::id_t, SOLVER_NICE);
+    }
+}
+
+/// A `/clock` time, s, if a mission started at it can still stamp its last slot
+/// (`limits::MAX_TIME_S`); otherwise the message that refuses it (the clock stays where it was).
+fn clock_in_range(t_s: f64, horizon_s: f64) -> Result<f64, String> {
+    let latest = crate::model::limits::MAX_TIME_S - horizon_s;
+    if (0.0..=latest).contains(&t_s) {
+        Ok(t_s)
+    } else {
+        Err(format!(
+            "/clock rejected: {t_s} s is outside 0 to {latest} s (a mission of horizon_s = \
+             {horizon_s} s must end before builtin_interfaces/Time's last second, {} s)",
+            crate::model::limits::MAX_TIME_S
+        ))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::clock_in_range;
+
+    #[test]
+    fn a_clock_the_mission_could_not_stamp_is_refused_with_the_range() {
+        assert_eq!(clock_in_range(1.7e9, 300.0), Ok(1.7e9));
+        let e = clock_in_range(f64::from(i32::MAX), 300.0).expect_err("too late");
+        assert!(e.contains("2147483347") && e.contains("horizon_s = 300"), "{e}");
+        assert!(clock_in_range(-1.0, 300.0).is_err());
+        assert!(clock_in_range(f64::NAN, 300.0).is_err());
     }
 }

@@ -193,6 +193,14 @@ pub fn descriptor(store: &Store, name: &str) -> raw::ParameterDescriptor {
             }];
             format!("finite and >= {min}")
         }
+        Bounds::Range { min, max } => {
+            d.floating_point_range = vec![raw::FloatingPointRange {
+                from_value: min,
+                to_value: max,
+                step: 0.0,
+            }];
+            format!("from {min} to {max}")
+        }
         Bounds::Integer { min, max } => {
             d.integer_range = vec![raw::IntegerRange {
                 from_value: min,
