@@ -41,6 +41,16 @@ pub enum ParamsError {
         /// The underlying I/O error.
         error: std::io::Error,
     },
+    /// The parameter file is larger than any parameter file.
+    #[error("{}: a parameter file of {bytes} bytes, more than the limit of {limit} bytes", path.display())]
+    TooLarge {
+        /// The file as given.
+        path: PathBuf,
+        /// Its size.
+        bytes: u64,
+        /// [`limits::MAX_TEXT_FILE_BYTES`].
+        limit: u64,
+    },
     /// The text is not valid YAML (syntax error, duplicate key, ...).
     #[error("{origin}: invalid YAML: {error}")]
     Yaml {
@@ -1159,11 +1169,36 @@ pub fn parse_scenario_onto(
 
 /// Load a ROS 2 parameter file; see [`parse_scenario`]. Errors name the file.
 pub fn load_scenario(path: &Path) -> Result<Scenario, ParamsError> {
-    let text = std::fs::read_to_string(path).map_err(|error| ParamsError::Io {
+    let text = read_parameter_file(path)?;
+    parse_scenario(&text, &path.display().to_string())
+}
+
+/// The text of a parameter file, refused unread when larger than
+/// [`limits::MAX_TEXT_FILE_BYTES`].
+pub fn read_parameter_file(path: &Path) -> Result<String, ParamsError> {
+    use std::io::Read;
+    let io = |error| ParamsError::Io {
         path: path.to_owned(),
         error,
-    })?;
-    parse_scenario(&text, &path.display().to_string())
+    };
+    let limit = limits::MAX_TEXT_FILE_BYTES;
+    let mut bytes = Vec::new();
+    // Read at most one byte past the limit: a FIFO or /dev/zero has no size to ask first.
+    std::fs::File::open(path)
+        .map_err(io)?
+        .take(limit + 1)
+        .read_to_end(&mut bytes)
+        .map_err(io)?;
+    if bytes.len() as u64 > limit {
+        let bytes = std::fs::metadata(path).map_or(limit + 1, |m| m.len().max(limit + 1));
+        return Err(ParamsError::TooLarge {
+            path: path.to_owned(),
+            bytes,
+            limit,
+        });
+    }
+    String::from_utf8(bytes)
+        .map_err(|e| io(std::io::Error::new(std::io::ErrorKind::InvalidData, e)))
 }
 
 /// A node name as a YAML key: plain when safe (`relay_planner`, `/**`, `/ns/node`), else

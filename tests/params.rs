@@ -565,10 +565,19 @@ fn param_value_display_is_yaml() {
 #[test]
 fn the_envelope_refuses_what_the_model_cannot_describe() {
     for (body, parts) in [
-        ("slot_s: 1.0e-300", &["'slot_s'", "1.0e-300", "from 0.01 to 60"][..]),
-        ("gravity_mps2: 1.0e-300", &["'gravity_mps2'", "from 0.1 to 100"]),
+        (
+            "slot_s: 1.0e-300",
+            &["'slot_s'", "1.0e-300", "from 0.01 to 60"][..],
+        ),
+        (
+            "gravity_mps2: 1.0e-300",
+            &["'gravity_mps2'", "from 0.1 to 100"],
+        ),
         ("v_max_mps: 1.0e+12", &["'v_max_mps'", "from 1.0 to 300"]),
-        ("reference_gain_db: 300.0", &["'reference_gain_db'", "300", "to 0.0"]),
+        (
+            "reference_gain_db: 300.0",
+            &["'reference_gain_db'", "300", "to 0.0"],
+        ),
         (
             "horizon_s: 1.0e+9",
             &["'horizon_s'", "1000000000 slots", "limit of 3600 slots"],
@@ -587,4 +596,18 @@ fn the_envelope_refuses_what_the_model_cannot_describe() {
     // The edges themselves are inside.
     assert!(parse_scenario(&node_file("horizon_s: 3600.0"), "t.yaml").is_ok());
     assert!(parse_scenario(&node_file("gravity_mps2: 0.1"), "t.yaml").is_ok());
+}
+
+/// A parameter file larger than any parameter file is refused unread, with its size and
+/// the limit (a 35 MB list of numbers took seconds to parse before it was refused).
+#[test]
+fn an_oversized_parameter_file_is_refused_unread() {
+    let mut file = tempfile::NamedTempFile::new().unwrap();
+    let mut text = node_file("eavesdroppers_xy_m: [1.0, 2.0]");
+    text.push_str(&"# padding\n".repeat(500_000));
+    file.write_all(text.as_bytes()).unwrap();
+    let e = relay_planner::params::load_scenario(file.path())
+        .expect_err("too large")
+        .to_string();
+    assert_mentions(&e, &["5000", "bytes", "limit of 4194304 bytes"]);
 }

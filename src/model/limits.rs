@@ -20,6 +20,10 @@ pub const MAX_COORDINATE_M: f64 = 1.0e6;
 /// or the estimator's noise, which no plan can start from).
 pub const ODOMETRY_SPEED_FACTOR: f64 = 1.1;
 
+/// Largest text file read whole, bytes (parameter files, a bag's `metadata.yaml`): both are
+/// a few KiB; anything near this is not one (4 MiB).
+pub const MAX_TEXT_FILE_BYTES: u64 = 4 << 20;
+
 /// Latest time, s, a mission may end at: `builtin_interfaces/Time` counts seconds in an
 /// i32, so a later stamp cannot be written (2038-01-19 on the system clock).
 pub const MAX_TIME_S: f64 = i32::MAX as f64;

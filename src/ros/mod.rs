@@ -157,10 +157,7 @@ fn scenario_from_args(ros: &Parsed, node_name: &str) -> Result<(Scenario, bool),
     let mut scenario = Scenario::paper();
     let mut use_sim_time = false;
     for file in &ros.params_files {
-        let text = std::fs::read_to_string(file).map_err(|error| params::ParamsError::Io {
-            path: file.clone(),
-            error,
-        })?;
+        let text = params::read_parameter_file(file)?;
         scenario = params::parse_scenario_onto(&scenario, &text, &file.display().to_string())?;
         use_sim_time = params::use_sim_time_in(&text).unwrap_or(use_sim_time);
     }
@@ -668,7 +665,10 @@ mod tests {
     fn a_clock_the_mission_could_not_stamp_is_refused_with_the_range() {
         assert_eq!(clock_in_range(1.7e9, 300.0), Ok(1.7e9));
         let e = clock_in_range(f64::from(i32::MAX), 300.0).expect_err("too late");
-        assert!(e.contains("2147483347") && e.contains("horizon_s = 300"), "{e}");
+        assert!(
+            e.contains("2147483347") && e.contains("horizon_s = 300"),
+            "{e}"
+        );
         assert!(clock_in_range(-1.0, 300.0).is_err());
         assert!(clock_in_range(f64::NAN, 300.0).is_err());
     }
