@@ -297,7 +297,11 @@ pub fn main() -> std::process::ExitCode {
                 src = s.source();
             }
             eprintln!("{msg}");
-            std::process::ExitCode::FAILURE
+            match crate::interrupt::caught() {
+                // As a shell reports a process a signal ended.
+                Some((_, signal)) => std::process::ExitCode::from(128 + signal as u8),
+                None => std::process::ExitCode::FAILURE,
+            }
         }
     }
 }
@@ -889,6 +893,7 @@ fn cmd_replay(a: ReplayArgs) -> Result<(), CliError> {
         let name = a.input.file_stem().unwrap_or_default().to_string_lossy();
         a.input.with_file_name(format!("{name}_replay"))
     });
+    crate::interrupt::install();
     let summary = crate::bag::replay(&crate::bag::ReplayOptions {
         input: a.input,
         output,
@@ -922,6 +927,7 @@ fn cmd_make_bag(a: MakeBagArgs) -> Result<(), CliError> {
     o.clock_hz = a.clock_hz;
     o.speed_mps = a.speed_mps;
     o.start_time_s = a.start_time_s;
+    crate::interrupt::install();
     let n = crate::bag::make::make_bag(&o).map_err(bag_error)?;
     eprintln!("wrote {} ({n} messages)", a.output.display());
     Ok(())

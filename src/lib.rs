@@ -9,6 +9,7 @@ pub mod bench;
 pub mod cli;
 pub mod conic;
 pub mod engine;
+pub mod interrupt;
 pub mod model;
 pub mod msgs;
 pub mod output;

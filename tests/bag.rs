@@ -383,15 +383,87 @@ fn interrupted_output_never_looks_complete() {
         .unwrap();
     w.write_raw(SOURCE, 1, &point_stamped(0.0, 0.0)).unwrap();
     assert_eq!(w.partial(), partial_path(&out));
-    drop(w); // interrupted before finish
+    drop(w); // interrupted before finish: nothing is left behind
     assert!(!out.exists());
-    assert!(!partial_path(&out).join("metadata.yaml").exists());
-    // A later replay replaces the stale partial folder and completes.
+    assert!(!partial_path(&out).exists());
+    // A partial folder a killed run left (its lock free) is replaced by the next run.
+    std::fs::create_dir(partial_path(&out)).unwrap();
+    std::fs::write(partial_path(&out).join("out_0.mcap"), b"half").unwrap();
     let input = make(dir.path(), "in", storage(Storage::Mcap));
     run(&input, &out).unwrap();
     assert!(out.join("metadata.yaml").exists() && !partial_path(&out).exists());
     // An existing output is never overwritten.
     assert!(matches!(run(&input, &out), Err(BagError::Exists { .. })));
+}
+
+/// Two runs writing the same output at once: the second is refused while the first holds
+/// it, and the first completes alone.
+#[test]
+fn an_output_in_use_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    let mut first = BagWriter::create(&out, storage(Storage::Mcap)).unwrap();
+    first
+        .add_topic(SOURCE, "geometry_msgs/msg/PointStamped", Qos::VOLATILE)
+        .unwrap();
+    let input = make(dir.path(), "in", storage(Storage::Mcap));
+    let second = run(&input, &out).expect_err("in use");
+    assert!(matches!(second, BagError::InUse { .. }), "{second}");
+    assert!(second.to_string().contains("another run"), "{second}");
+    first
+        .write_raw(SOURCE, 1, &point_stamped(0.0, 0.0))
+        .unwrap();
+    first.finish().unwrap();
+    assert_eq!(open(&out).unwrap().messages.len(), 1);
+    assert!(!partial_path(&out).exists());
+}
+
+/// SIGINT or SIGTERM during a replay: the run stops, exits 128 + the signal, and leaves
+/// neither the output bag nor its partial folder nor the JSON.
+#[test]
+fn a_signal_during_a_replay_removes_the_partial_output() {
+    let dir = tempfile::tempdir().unwrap();
+    let bin = env!("CARGO_BIN_EXE_relay_planner");
+    let params = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/bag/short.yaml");
+    let input = dir.path().join("in");
+    // Long enough (about 400,000 messages) that the signal lands mid-replay.
+    let o = std::process::Command::new(bin)
+        .args(["make-bag", "--scenario", "static", "--duration-s", "40"])
+        .args(["--rate-hz", "3000", "--clock-hz", "0", "--params", params])
+        .arg(&input)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    for (signal, code) in [(libc::SIGINT, 130), (libc::SIGTERM, 143)] {
+        let out = dir.path().join(format!("out{signal}"));
+        let json = dir.path().join(format!("dump{signal}.json"));
+        let child = std::process::Command::new(bin)
+            .args(["replay", "--params", params, "--output"])
+            .arg(&out)
+            .arg("--dump-json")
+            .arg(&json)
+            .arg(&input)
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap();
+        // Wait until the replay is under way: its partial folder exists.
+        let t0 = std::time::Instant::now();
+        while !partial_path(&out).exists() && t0.elapsed().as_secs() < 60 {
+            std::thread::sleep(std::time::Duration::from_millis(5));
+        }
+        assert!(partial_path(&out).exists(), "the replay never started");
+        // SAFETY: signalling our own child process.
+        unsafe { libc::kill(child.id() as libc::pid_t, signal) };
+        let o = child.wait_with_output().unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(code), "{err}");
+        assert!(
+            err.contains("interrupted") && err.contains("removed"),
+            "{err}"
+        );
+        assert!(!out.exists() && !partial_path(&out).exists());
+        assert!(!json.exists());
+    }
 }
 
 #[test]

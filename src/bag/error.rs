@@ -88,6 +88,10 @@ pub enum BagError {
     },
     #[error("{path}: already exists; choose another output")]
     Exists { path: PathBuf },
+    #[error("{path}: another run is writing this output now; choose another output")]
+    InUse { path: PathBuf },
+    #[error("interrupted by {signal}: the partial output was removed")]
+    Interrupted { signal: &'static str },
     #[error("invalid topic remap '{0}' (expected FROM:=TO)")]
     Remap(String),
     #[error(transparent)]

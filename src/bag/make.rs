@@ -141,6 +141,10 @@ pub fn make_bag(o: &MakeOptions) -> Result<u64, BagError> {
     times.extend((0..=steps(o.rate_hz)).map(|k| (ns(o.start_time_s + k as f64 / o.rate_hz), 1)));
     times.sort_unstable();
     for (t, what) in times {
+        if let Some((signal, _)) = crate::interrupt::caught() {
+            // The writer's guard removes the partial bag as `w` drops.
+            return Err(BagError::Interrupted { signal });
+        }
         let header = Header::new(Time::from_nanos(t as i64), frame.clone());
         if what == 0 {
             w.write(

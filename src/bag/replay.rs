@@ -476,6 +476,10 @@ pub fn replay(opts: &ReplayOptions) -> Result<ReplaySummary, BagError> {
     let mut waiting: Vec<Input> = Vec::new();
     let mut started = false;
     for (log_time_ns, event) in events {
+        if let Some((signal, _)) = crate::interrupt::caught() {
+            // The writer's guard removes the partial output as `d` drops.
+            return Err(BagError::Interrupted { signal });
+        }
         let (now, input) = match event {
             Event::Clock(c) => (Some(c), None),
             Event::Input(i) if has_clock => (None, Some(i)),
@@ -512,15 +516,34 @@ pub fn replay(opts: &ReplayOptions) -> Result<ReplaySummary, BagError> {
     summary.flown = *d.engine.flown();
     summary.mission_complete = d.engine.is_complete();
     summary.bag_span_s = d.now - d.first_output_s.unwrap_or(d.now);
-    if let (Some(path), Some(dump)) = (&opts.dump_json, &d.dump) {
-        write_json(path, dump)?;
+    // The JSON is written under a partial name, renamed once the bag is complete too: a
+    // failure leaves neither, or both.
+    let json = match (&opts.dump_json, &d.dump) {
+        (Some(path), Some(dump)) => Some(write_json_partial(path, dump)?),
+        _ => None,
+    };
+    let finished = d.writer.finish();
+    if let Some((partial, path)) = json {
+        if finished.is_ok() {
+            std::fs::rename(&partial, &path).map_err(io(&path))?;
+        } else {
+            let _ = std::fs::remove_file(&partial);
+        }
     }
-    d.writer.finish()?;
+    finished?;
     summary.wall_s = t0.elapsed().as_secs_f64();
     Ok(summary)
 }
 
-fn write_json(path: &Path, dump: &[serde_json::Value]) -> Result<(), BagError> {
+/// Writes `dump` to `PATH.partial`; returns that path and `path`.
+fn write_json_partial(
+    path: &Path,
+    dump: &[serde_json::Value],
+) -> Result<(PathBuf, PathBuf), BagError> {
     let text = serde_json::to_vec_pretty(dump).map_err(|e| BagError::Other(e.to_string()))?;
-    std::fs::write(path, text).map_err(io(path))
+    let mut name = path.file_name().unwrap_or_default().to_os_string();
+    name.push(".partial");
+    let partial = path.with_file_name(name);
+    std::fs::write(&partial, text).map_err(io(&partial))?;
+    Ok((partial, path.to_path_buf()))
 }

@@ -146,6 +146,57 @@ pub struct BagWriter {
     backend: Backend,
     topics: Vec<Topic>,
     bounds: Option<(u64, u64)>,
+    /// The lock on `partial`, held until the bag is complete.
+    guard: PartialGuard,
+}
+
+/// The lock on a partial folder (see [`claim_partial`]). Dropped before the bag is complete
+/// (an error, a signal), it removes the folder: an unfinished bag leaves nothing behind.
+struct PartialGuard {
+    partial: PathBuf,
+    lock: Option<File>,
+}
+
+impl Drop for PartialGuard {
+    fn drop(&mut self) {
+        if self.lock.is_some() {
+            let _ = std::fs::remove_dir_all(&self.partial);
+        }
+    }
+}
+
+/// The lock file inside a partial folder, locked by the run writing it.
+const LOCK_FILE: &str = ".relay_planner.lock";
+
+/// Makes `partial` ours: refused while another run holds its lock; a partial folder left by
+/// an interrupted run (its lock free) is removed and started afresh.
+fn claim_partial(out: &Path, partial: &Path) -> Result<File, BagError> {
+    let in_use = || BagError::InUse {
+        path: out.to_path_buf(),
+    };
+    let lock_path = partial.join(LOCK_FILE);
+    if partial.exists() {
+        if let Ok(f) = File::open(&lock_path) {
+            if matches!(f.try_lock(), Err(std::fs::TryLockError::WouldBlock)) {
+                return Err(in_use());
+            }
+        }
+        std::fs::remove_dir_all(partial).map_err(io(partial))?;
+    }
+    if let Some(parent) = partial.parent().filter(|p| !p.as_os_str().is_empty()) {
+        std::fs::create_dir_all(parent).map_err(io(parent))?;
+    }
+    // Only one run creates the folder; a second one starting at the same moment is refused.
+    match std::fs::create_dir(partial) {
+        Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => return Err(in_use()),
+        r => r.map_err(io(partial))?,
+    }
+    let lock = File::create(&lock_path).map_err(io(&lock_path))?;
+    match lock.try_lock() {
+        Ok(()) => Ok(lock),
+        Err(std::fs::TryLockError::WouldBlock) => Err(in_use()),
+        Err(std::fs::TryLockError::Error(e)) => Err(io(&lock_path)(e)),
+    }
 }
 
 /// `OUT.partial`, where `OUT` is written until it is complete.
@@ -164,10 +215,7 @@ impl BagWriter {
             });
         }
         let partial = partial_path(out);
-        if partial.exists() {
-            std::fs::remove_dir_all(&partial).map_err(io(&partial))?;
-        }
-        std::fs::create_dir_all(&partial).map_err(io(&partial))?;
+        let lock = claim_partial(out, &partial)?;
         let stem = out
             .file_name()
             .and_then(|n| n.to_str())
@@ -206,12 +254,16 @@ impl BagWriter {
         };
         Ok(BagWriter {
             out: out.to_path_buf(),
-            partial,
+            partial: partial.clone(),
             file,
             options,
             backend,
             topics: Vec::new(),
             bounds: None,
+            guard: PartialGuard {
+                partial: partial.clone(),
+                lock: Some(lock),
+            },
         })
     }
 
@@ -347,7 +399,7 @@ impl BagWriter {
     }
 
     /// Closes the storage file, writes `metadata.yaml` and renames the folder to `OUT`.
-    pub fn finish(self) -> Result<PathBuf, BagError> {
+    pub fn finish(mut self) -> Result<PathBuf, BagError> {
         let (start, end) = self.bounds.unwrap_or((0, 0));
         let count = self.message_count();
         let info_text = |files: &[String]| -> Result<String, BagError> {
@@ -441,7 +493,16 @@ impl BagWriter {
         }
         let meta = self.partial.join("metadata.yaml");
         std::fs::write(&meta, info_text(&files)?).map_err(io(&meta))?;
+        if self.out.exists() {
+            return Err(BagError::Exists {
+                path: self.out.clone(),
+            });
+        }
+        // The lock file goes before the rename (the lock itself is held until the end).
+        let lock_path = self.partial.join(LOCK_FILE);
+        std::fs::remove_file(&lock_path).map_err(io(&lock_path))?;
         std::fs::rename(&self.partial, &self.out).map_err(io(&self.out))?;
+        self.guard.lock = None;
         Ok(self.out)
     }
 }
