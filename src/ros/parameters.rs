@@ -94,7 +94,10 @@ impl Store {
     }
 }
 
-fn set_one(s: &mut Scenario, name: &str, value: &RosValue) -> Result<(), String> {
+/// One parameter of a `set_parameters` request applied to `s`: what every set goes through
+/// (read-only and undeclared names, unsupported types, the validator), as the reason text
+/// the response carries.
+pub fn set_one(s: &mut Scenario, name: &str, value: &RosValue) -> Result<(), String> {
     if name == USE_SIM_TIME {
         return Err(format!(
             "parameter '{USE_SIM_TIME}' is read only: the clock is chosen at start-up \
