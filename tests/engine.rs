@@ -502,7 +502,10 @@ fn odometry_over_the_speed_limit_is_refused_or_brought_to_the_limit() {
         },
     );
     let why = e.diagnostics().last_rejection.expect("rejected").reason;
-    assert!(why.contains("100000.000 m/s") && why.contains("44.000 m/s"), "{why}");
+    assert!(
+        why.contains("100000.000 m/s") && why.contains("44.000 m/s"),
+        "{why}"
+    );
     e.handle(
         2.2,
         Input::Odometry {
@@ -510,7 +513,11 @@ fn odometry_over_the_speed_limit_is_refused_or_brought_to_the_limit() {
             velocity: Vector2::new(0.0, 1.05 * v_max),
         },
     );
-    assert_eq!(e.diagnostics().inputs_rejected, 1, "a small excess is no rejection");
+    assert_eq!(
+        e.diagnostics().inputs_rejected,
+        1,
+        "a small excess is no rejection"
+    );
     let out = e.handle(2.3, Input::Source(Vector2::new(-300.0, 400.0)));
     let req = requests(&out).into_iter().next().expect("a replan").clone();
     let v0 = req.mission.start_velocity_mps.expect("from odometry");

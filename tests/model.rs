@@ -156,7 +156,10 @@ fn validate_names_every_violated_constraint() {
         e.iter().any(|v| matches!(v, Violation::Evaluation { .. })),
         "{e:?}"
     );
-    assert!(e.iter().any(|v| v.to_string().contains("not a finite")), "{e:?}");
+    assert!(
+        e.iter().any(|v| v.to_string().contains("not a finite")),
+        "{e:?}"
+    );
 
     let mut p = good;
     p.receive_fraction.pop();
