@@ -590,24 +590,18 @@ fn cmd_sweep(a: SweepArgs) -> Result<(), CliError> {
     if let Some(dir) = &a.out {
         let title = format!("SEE versus source power budget, T = {} s", base.horizon_s);
         let svg = power_sweep_svg(&rows, &title).map_err(|e| CliError::Other(e.to_string()))?;
-        write_file(&dir.join("power_sweep.svg"), svg.as_bytes())?;
         let json = serde_json::to_vec_pretty(&rows).map_err(|e| CliError::Other(e.to_string()))?;
-        write_file(&dir.join("power_sweep.json"), &json)?;
+        std::fs::create_dir_all(dir).map_err(|source| CliError::Io {
+            path: dir.clone(),
+            source,
+        })?;
+        crate::output::write_set(&[
+            (dir.join("power_sweep.svg"), svg.as_bytes()),
+            (dir.join("power_sweep.json"), json.as_slice()),
+        ])
+        .map_err(|(path, source)| CliError::Io { path, source })?;
     }
     Ok(())
-}
-
-fn write_file(path: &Path, data: &[u8]) -> Result<(), CliError> {
-    let io = |source| CliError::Io {
-        path: path.to_path_buf(),
-        source,
-    };
-    if let Some(dir) = path.parent() {
-        std::fs::create_dir_all(dir).map_err(io)?;
-    }
-    let tmp = path.with_extension("tmp");
-    std::fs::write(&tmp, data).map_err(io)?;
-    std::fs::rename(&tmp, path).map_err(io)
 }
 
 fn median(mut xs: Vec<f64>) -> f64 {

@@ -387,17 +387,46 @@ pub fn write_outputs(
         path: dir.to_owned(),
         source,
     })?;
-    for (target, bytes) in [
+    write_set(&[
         (json_path, json.as_slice()),
         (csv_path, csv.as_slice()),
         (trajectory_path, trajectory.as_bytes()),
         (causality_path, causality.as_bytes()),
         (convergence_path, convergence.as_bytes()),
-    ] {
-        write_atomically(&target, bytes).map_err(|source| OutputError::Io {
-            path: target,
-            source,
-        })?;
+    ])
+    .map_err(|(path, source)| OutputError::Io { path, source })
+}
+
+/// Writes a set of files as one: each to `<target>.tmp` (flushed to disk) first, and only
+/// when all are written are they renamed into place. A failure while writing (a full disk,
+/// a read-only file) removes every temporary file and leaves the old set untouched, never a
+/// mix of old and new files. The error names the file.
+pub fn write_set(files: &[(PathBuf, &[u8])]) -> Result<(), (PathBuf, io::Error)> {
+    let tmp_of = |target: &Path| {
+        let mut name = target.as_os_str().to_owned();
+        name.push(".tmp");
+        PathBuf::from(name)
+    };
+    let mut written: Vec<PathBuf> = Vec::new();
+    for (target, bytes) in files {
+        let tmp = tmp_of(target);
+        let result = (|| {
+            let mut file = fs::File::create(&tmp)?;
+            file.write_all(bytes)?;
+            // Synced before the rename, so a crash cannot leave a new name on empty content.
+            file.sync_all()
+        })();
+        if let Err(e) = result {
+            for t in written.iter().chain(std::iter::once(&tmp)) {
+                // Best effort: the write error is the one worth reporting.
+                let _ = fs::remove_file(t);
+            }
+            return Err((target.clone(), e));
+        }
+        written.push(tmp);
+    }
+    for ((target, _), tmp) in files.iter().zip(&written) {
+        fs::rename(tmp, target).map_err(|e| (target.clone(), e))?;
     }
     Ok(())
 }
@@ -435,24 +464,4 @@ pub fn check_writable_file(path: &Path) -> io::Result<()> {
         ));
     }
     check_writable_dir(dir)
-}
-
-/// Writes `bytes` to `<target>.tmp`, flushes it to disk and renames it over `target` (atomic
-/// on one file system). The temporary file is removed if any step fails.
-fn write_atomically(target: &Path, bytes: &[u8]) -> io::Result<()> {
-    let mut tmp_name = target.as_os_str().to_owned();
-    tmp_name.push(".tmp");
-    let tmp = PathBuf::from(tmp_name);
-    let result = (|| {
-        let mut file = fs::File::create(&tmp)?;
-        file.write_all(bytes)?;
-        // Sync before the rename so a crash cannot leave the new name on empty content.
-        file.sync_all()?;
-        fs::rename(&tmp, target)
-    })();
-    if result.is_err() {
-        // Best effort: the original error is the one worth reporting.
-        let _ = fs::remove_file(&tmp);
-    }
-    result
 }

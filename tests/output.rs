@@ -472,3 +472,39 @@ fn output_folders_are_checked_before_the_work() {
     assert!(relay_planner::output::check_writable_file(&dir.path().join("no/x.json")).is_err());
     assert!(relay_planner::output::check_writable_file(dir.path()).is_err());
 }
+
+/// A set of output files is written as one: if one cannot be written, none of the set is
+/// replaced and no temporary file is left; otherwise all are.
+#[test]
+fn an_output_set_is_replaced_whole_or_not_at_all() {
+    use relay_planner::output::write_set;
+    let dir = tempfile::tempdir().unwrap();
+    let (a, b, c) = (
+        dir.path().join("a.json"),
+        dir.path().join("b.csv"),
+        dir.path().join("c.svg"),
+    );
+    for p in [&a, &b, &c] {
+        fs::write(p, "old").unwrap();
+    }
+    // The third file's temporary name is taken by a folder: its write fails.
+    fs::create_dir(dir.path().join("c.svg.tmp")).unwrap();
+    let set = [
+        (a.clone(), b"new".as_slice()),
+        (b.clone(), b"new".as_slice()),
+        (c.clone(), b"new".as_slice()),
+    ];
+    let (failed, _) = write_set(&set).expect_err("the third cannot be written");
+    assert_eq!(failed, c);
+    for p in [&a, &b, &c] {
+        assert_eq!(fs::read_to_string(p).unwrap(), "old", "{}", p.display());
+    }
+    assert!(!dir.path().join("a.json.tmp").exists() && !dir.path().join("b.csv.tmp").exists());
+    fs::remove_dir(dir.path().join("c.svg.tmp")).unwrap();
+    write_set(&set).unwrap();
+    for p in [&a, &b, &c] {
+        assert_eq!(fs::read_to_string(p).unwrap(), "new");
+    }
+    let left: Vec<_> = fs::read_dir(dir.path()).unwrap().collect();
+    assert_eq!(left.len(), 3, "no temporary file left");
+}

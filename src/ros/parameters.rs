@@ -189,19 +189,11 @@ pub fn descriptor(store: &Store, name: &str) -> raw::ParameterDescriptor {
     let mut constraints = match params::bounds(name) {
         Bounds::Positive => "finite and > 0".to_string(),
         Bounds::AtLeast(min) => {
-            d.floating_point_range = vec![raw::FloatingPointRange {
-                from_value: min,
-                to_value: f64::MAX,
-                step: 0.0,
-            }];
+            d.floating_point_range = float_range(min, f64::MAX);
             format!("finite and >= {min}")
         }
         Bounds::Range { min, max } => {
-            d.floating_point_range = vec![raw::FloatingPointRange {
-                from_value: min,
-                to_value: max,
-                step: 0.0,
-            }];
+            d.floating_point_range = float_range(min, max);
             format!("from {min} to {max}")
         }
         Bounds::Integer { min, max } => {
@@ -219,6 +211,15 @@ pub fn descriptor(store: &Store, name: &str) -> raw::ParameterDescriptor {
     constraints.push_str("; every set is validated with the whole scenario");
     d.additional_constraints.push_str(&constraints);
     d
+}
+
+/// A descriptor's `floating_point_range`: from `from` to `to`, inclusive, any step.
+fn float_range(from: f64, to: f64) -> Vec<raw::FloatingPointRange> {
+    vec![raw::FloatingPointRange {
+        from_value: from,
+        to_value: to,
+        step: 0.0,
+    }]
 }
 
 /// The names a `list_parameters` request asks for: all, or those equal to a prefix or below
