@@ -526,6 +526,41 @@ fn odometry_over_the_speed_limit_is_refused_or_brought_to_the_limit() {
     assert!(validate_with(&req.scenario, &plan.plan, req.mission.final_velocity_mps).is_empty());
 }
 
+/// A stream of refused inputs is counted in full but logged at most once a second per
+/// input, with how many were refused meanwhile; another input is logged at once.
+#[test]
+fn refusals_of_a_stream_are_logged_once_a_second_with_a_count() {
+    let mut e = Engine::new(short(), replanning());
+    start(&mut e);
+    let fast = Input::Odometry {
+        position: Vector2::new(-380.0, -200.0),
+        velocity: Vector2::new(1.0e5, 0.0),
+    };
+    let warns = |out: &[Output]| {
+        out.iter()
+            .filter_map(|o| match o {
+                Output::Log(_, m) if m.contains("rejected") => Some(m.clone()),
+                _ => None,
+            })
+            .collect::<Vec<_>>()
+    };
+    let mut lines = Vec::new();
+    // 100 Hz for 1.5 s.
+    for k in 0..150 {
+        lines.extend(warns(&e.handle(2.0 + f64::from(k) * 0.01, fast.clone())));
+    }
+    assert_eq!(e.diagnostics().inputs_rejected, 150);
+    assert_eq!(lines.len(), 2, "{lines:?}");
+    assert!(
+        lines[1].contains("(99 more refused since the last report)"),
+        "{}",
+        lines[1]
+    );
+    // Another input is its own stream: logged at once.
+    let out = e.handle(3.6, Input::Source(Vector2::new(f64::NAN, 0.0)));
+    assert_eq!(warns(&out).len(), 1);
+}
+
 fn requests(out: &[Output]) -> Vec<&relay_planner::engine::SolveRequest> {
     out.iter()
         .filter_map(|o| match o {

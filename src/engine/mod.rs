@@ -23,6 +23,8 @@ pub mod fallback;
 mod ledger;
 pub mod leg;
 
+use std::collections::BTreeMap;
+
 use nalgebra::Vector2;
 
 pub use ledger::{remaining_average_w, Ledger};
@@ -89,6 +91,8 @@ const LEAD_MARGIN: f64 = 1.5;
 const MAX_LEAD_SLOTS: u32 = 1000;
 /// Most slots a cold leg's anchor moves later to find a coarse grid.
 const MAX_ANCHOR_SHIFT: u32 = 4;
+/// Shortest time between two log lines for refusals of the same input, s.
+const REJECTION_LOG_PERIOD_S: f64 = 1.0;
 
 /// What the engine is told.
 #[derive(Debug, Clone, PartialEq)]
@@ -265,6 +269,9 @@ pub enum Output {
 #[derive(Debug, Clone)]
 pub struct Engine {
     config: EngineConfig,
+    /// Per input: when its last refusal was logged (mission clock, s) and how many were
+    /// refused since without a log line.
+    rejection_logs: BTreeMap<String, (f64, u32)>,
     /// Scenario to plan with next (latest parameters and positions).
     wanted: Scenario,
     mission_start_s: Option<f64>,
@@ -314,6 +321,7 @@ impl Engine {
             last_request_s: f64::NEG_INFINITY,
             last_setpoint_slot: 0,
             odometry: None,
+            rejection_logs: BTreeMap::new(),
             next_id: 1,
             next_plan_id: 1,
             complete: false,
@@ -618,19 +626,39 @@ impl Engine {
         })
     }
 
-    /// Counts and logs a refused input, and reports it on diagnostics at once.
+    /// Counts a refused input and records it for diagnostics. The first refusal of an input
+    /// is logged and reported on diagnostics at once; further ones of the same input are
+    /// logged at most every [`REJECTION_LOG_PERIOD_S`], with how many were refused meanwhile,
+    /// so a 100 Hz odometry stream out of the envelope gives one WARN a second, not 100.
     fn reject(&mut self, now_s: f64, input: &str, reason: String, out: &mut Vec<Output>) {
         self.diag.inputs_rejected += 1;
-        out.push(Output::Log(
-            Level::Warn,
-            format!("{input} rejected: {reason}"),
-        ));
+        let due = match self.rejection_logs.get(input) {
+            Some(&(last_s, _)) => now_s - last_s >= REJECTION_LOG_PERIOD_S || now_s < last_s,
+            None => true,
+        };
+        if due {
+            let quiet = self.rejection_logs.get(input).map_or(0, |&(_, n)| n);
+            let since = if quiet > 0 {
+                format!(" ({quiet} more refused since the last report)")
+            } else {
+                String::new()
+            };
+            out.push(Output::Log(
+                Level::Warn,
+                format!("{input} rejected: {reason}{since}"),
+            ));
+            self.rejection_logs.insert(input.to_string(), (now_s, 0));
+        } else if let Some(entry) = self.rejection_logs.get_mut(input) {
+            entry.1 += 1;
+        }
         self.diag.last_rejection = Some(Rejection {
             input: input.to_string(),
             reason,
             at_s: now_s,
         });
-        out.push(Output::Diagnostics(self.diagnostics()));
+        if due {
+            out.push(Output::Diagnostics(self.diagnostics()));
+        }
     }
 
     fn want_replan(&mut self, trigger: String) {
