@@ -541,9 +541,7 @@ fn write_json_partial(
     dump: &[serde_json::Value],
 ) -> Result<(PathBuf, PathBuf), BagError> {
     let text = serde_json::to_vec_pretty(dump).map_err(|e| BagError::Other(e.to_string()))?;
-    let mut name = path.file_name().unwrap_or_default().to_os_string();
-    name.push(".partial");
-    let partial = path.with_file_name(name);
+    let partial = super::writer::partial_path(path);
     std::fs::write(&partial, text).map_err(io(&partial))?;
     Ok((partial, path.to_path_buf()))
 }

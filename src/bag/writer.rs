@@ -140,13 +140,12 @@ struct Topic {
 /// A rosbag2 bag being written.
 pub struct BagWriter {
     out: PathBuf,
-    partial: PathBuf,
     file: PathBuf,
     options: WriterOptions,
     backend: Backend,
     topics: Vec<Topic>,
     bounds: Option<(u64, u64)>,
-    /// The lock on `partial`, held until the bag is complete.
+    /// The partial folder and its lock, held until the bag is complete.
     guard: PartialGuard,
 }
 
@@ -254,14 +253,13 @@ impl BagWriter {
         };
         Ok(BagWriter {
             out: out.to_path_buf(),
-            partial: partial.clone(),
             file,
             options,
             backend,
             topics: Vec::new(),
             bounds: None,
             guard: PartialGuard {
-                partial: partial.clone(),
+                partial,
                 lock: Some(lock),
             },
         })
@@ -269,7 +267,7 @@ impl BagWriter {
 
     /// Where the bag is written until [`Self::finish`].
     pub fn partial(&self) -> &Path {
-        &self.partial
+        &self.guard.partial
     }
 
     /// Adds a topic of a registered message type (its schema from
@@ -486,12 +484,12 @@ impl BagWriter {
             let data = std::fs::read(&self.file).map_err(io(&self.file))?;
             let packed = zstd::encode_all(data.as_slice(), 0).map_err(io(&self.file))?;
             let name = format!("{}.zstd", files[0]);
-            let path = self.partial.join(&name);
+            let path = self.guard.partial.join(&name);
             std::fs::write(&path, packed).map_err(io(&path))?;
             std::fs::remove_file(&self.file).map_err(io(&self.file))?;
             files = vec![name];
         }
-        let meta = self.partial.join("metadata.yaml");
+        let meta = self.guard.partial.join("metadata.yaml");
         std::fs::write(&meta, info_text(&files)?).map_err(io(&meta))?;
         if self.out.exists() {
             return Err(BagError::Exists {
@@ -499,9 +497,9 @@ impl BagWriter {
             });
         }
         // The lock file goes before the rename (the lock itself is held until the end).
-        let lock_path = self.partial.join(LOCK_FILE);
+        let lock_path = self.guard.partial.join(LOCK_FILE);
         std::fs::remove_file(&lock_path).map_err(io(&lock_path))?;
-        std::fs::rename(&self.partial, &self.out).map_err(io(&self.out))?;
+        std::fs::rename(&self.guard.partial, &self.out).map_err(io(&self.out))?;
         self.guard.lock = None;
         Ok(self.out)
     }
