@@ -1,8 +1,7 @@
 //! MCAP storage (Jazzy's default): channels are topics, the schema name is the type.
 
-use std::path::Path;
-
 use std::collections::HashMap;
+use std::path::Path;
 
 use mcap::records::Record;
 
@@ -12,27 +11,14 @@ use super::{RawMessage, TopicInfo};
 /// The topics and messages of an MCAP file held in `bytes` (chunks lz4, zstd or plain).
 pub fn read(path: &Path, bytes: &[u8]) -> Result<(Vec<TopicInfo>, Vec<RawMessage>), BagError> {
     let mut topics: Vec<TopicInfo> = Vec::new();
-    let mut add_topic = |channel: &mcap::Channel<'_>| {
-        if topics.iter().any(|t| t.name == channel.topic) {
-            return;
-        }
-        topics.push(TopicInfo {
-            name: channel.topic.clone(),
-            type_name: channel
-                .schema
-                .as_ref()
-                .map(|s| s.name.clone())
-                .unwrap_or_default(),
-            serialization_format: channel.message_encoding.clone(),
-        });
-    };
     // Channels without messages are only in the summary (when there is one).
     let summary = mcap::Summary::read(bytes).ok().flatten();
     if let Some(summary) = &summary {
         let mut channels: Vec<_> = summary.channels.values().collect();
         channels.sort_by_key(|c| c.id);
         for c in channels {
-            add_topic(c);
+            let type_name = c.schema.as_ref().map(|s| s.name.as_str());
+            add_topic(&mut topics, &c.topic, type_name, &c.message_encoding);
         }
     }
     let mut messages = Vec::new();
@@ -55,8 +41,21 @@ pub fn read(path: &Path, bytes: &[u8]) -> Result<(Vec<TopicInfo>, Vec<RawMessage
     Ok((topics, messages))
 }
 
+/// The topic `name` into `topics`, unless it is there already (the first channel of a
+/// topic gives its type).
+fn add_topic(topics: &mut Vec<TopicInfo>, name: &str, type_name: Option<&str>, encoding: &str) {
+    if topics.iter().any(|t| t.name == name) {
+        return;
+    }
+    topics.push(TopicInfo {
+        name: name.to_string(),
+        type_name: type_name.unwrap_or_default().to_string(),
+        serialization_format: encoding.to_string(),
+    });
+}
+
 /// Largest uncompressed size one chunk may claim, bytes (1 GiB; rosbag2 writes chunks of
-/// about 768 KiB): the reader reserves the claimed size before it decompresses anything.
+/// about 768 KiB): a larger claim is a damaged or hostile file.
 pub const MAX_CHUNK_BYTES: u64 = 1 << 30;
 
 /// Schemas (their names: the message types) and channels seen so far, by id.
@@ -125,17 +124,8 @@ fn take(
             channels.schemas.insert(header.id, header.name);
         }
         Record::Channel(c) => {
-            if !topics.iter().any(|t| t.name == c.topic) {
-                topics.push(TopicInfo {
-                    name: c.topic.clone(),
-                    type_name: channels
-                        .schemas
-                        .get(&c.schema_id)
-                        .cloned()
-                        .unwrap_or_default(),
-                    serialization_format: c.message_encoding.clone(),
-                });
-            }
+            let type_name = channels.schemas.get(&c.schema_id).map(String::as_str);
+            add_topic(topics, &c.topic, type_name, &c.message_encoding);
             channels.topics.insert(c.id, c.topic);
         }
         Record::Message { header, data } => {
