@@ -632,12 +632,11 @@ impl Engine {
     /// so a 100 Hz odometry stream out of the envelope gives one WARN a second, not 100.
     fn reject(&mut self, now_s: f64, input: &str, reason: String, out: &mut Vec<Output>) {
         self.diag.inputs_rejected += 1;
-        let due = match self.rejection_logs.get(input) {
-            Some(&(last_s, _)) => now_s - last_s >= REJECTION_LOG_PERIOD_S || now_s < last_s,
-            None => true,
-        };
+        let last = self.rejection_logs.get(input).copied();
+        let due = last
+            .is_none_or(|(last_s, _)| now_s - last_s >= REJECTION_LOG_PERIOD_S || now_s < last_s);
         if due {
-            let quiet = self.rejection_logs.get(input).map_or(0, |&(_, n)| n);
+            let quiet = last.map_or(0, |(_, n)| n);
             let since = if quiet > 0 {
                 format!(" ({quiet} more refused since the last report)")
             } else {
