@@ -140,8 +140,11 @@ def test_a_fleet_is_one_namespace_per_uav(ros):
             for t in ("relay/plan", "relay/setpoint", "relay/path", "relay/markers", "relay/source", "relay/eavesdroppers"):
                 assert f"{ns}/{t}" in topics, f"{ns}/{t} missing: {sorted(topics)}"
         assert "/relay/plan" not in topics
-        nodes = ros.get_node_names_and_namespaces()
-        assert ("relay_planner", "/uav1") in nodes and ("relay_planner", "/uav2") in nodes
+        # The node graph is eventually consistent (ros_discovery_info may land after the plan), as
+        # `ros2 node list` sees it: both names within seconds, not necessarily at the first plan.
+        fleet = {("relay_planner", "/uav1"), ("relay_planner", "/uav2")}
+        named = lambda: fleet <= set(ros.get_node_names_and_namespaces())
+        assert spin_until(ros, named, 10), ros.get_node_names_and_namespaces()
         assert spin_until(ros, lambda: {"uav1.relay_planner", "uav2.relay_planner"} <= {m.name for m in logs}, 10)
     finally:
         uav1.stop()
