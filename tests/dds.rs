@@ -20,11 +20,20 @@ fn a_sample_written_without_a_timestamp_carries_its_write_time() {
         .durability(Durability::TransientLocal)
         .history(History::KeepLast { depth: 1 })
         .build();
-    let make = || DomainParticipantBuilder::new(domain).build().expect("participant");
+    let make = || {
+        DomainParticipantBuilder::new(domain)
+            .build()
+            .expect("participant")
+    };
     let (writing, reading) = (make(), make());
     let topic_of = |p: &rustdds::DomainParticipant| {
-        p.create_topic("relay_planner_stamp".into(), "std_msgs::msg::dds_::String_".into(), &qos, TopicKind::NoKey)
-            .expect("topic")
+        p.create_topic(
+            "relay_planner_stamp".into(),
+            "std_msgs::msg::dds_::String_".into(),
+            &qos,
+            TopicKind::NoKey,
+        )
+        .expect("topic")
     };
     let writer = writing
         .create_publisher(&qos)
@@ -50,6 +59,12 @@ fn a_sample_written_without_a_timestamp_carries_its_write_time() {
         std::thread::sleep(Duration::from_millis(20));
     };
     assert_eq!(sample.value(), "stamped?");
-    let stamp = sample.sample_info().source_timestamp().expect("the sample carries a source timestamp");
-    assert!(before <= stamp && stamp <= after, "{stamp:?} not within the write call ({before:?}..{after:?})");
+    let stamp = sample
+        .sample_info()
+        .source_timestamp()
+        .expect("the sample carries a source timestamp");
+    assert!(
+        before <= stamp && stamp <= after,
+        "{stamp:?} not within the write call ({before:?}..{after:?})"
+    );
 }
