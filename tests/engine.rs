@@ -994,3 +994,122 @@ fn a_start_up_plan_refused_for_a_limit_lowered_meanwhile_is_planned_again() {
         .fold(0.0, f64::max);
     assert!(top <= v_max * (1.0 + 1e-6), "{top} > {v_max}");
 }
+
+/// A mission flown to slot 10 (after one replan), saved, and the engine that kept flying it.
+fn saved_at_slot_10() -> (relay_planner::engine::state::MissionState, Engine) {
+    let mut e = Engine::new(short(), replanning());
+    start(&mut e);
+    fly(&mut e, 1, 4);
+    drive(
+        &mut e,
+        4.5,
+        Input::Eavesdroppers(vec![Vector2::new(150.0, -150.0)]),
+    );
+    fly(&mut e, 5, 9);
+    assert_eq!(e.current().map(|c| c.plan_id), Some(2), "the replan flies");
+    assert_eq!(e.flown().slots, 10);
+    let state = e
+        .mission_state("/uav1/relay_planner")
+        .expect("a mission flies");
+    (state, e)
+}
+
+#[test]
+fn a_saved_mission_resumes_at_the_current_slot_with_its_plan_ledger_and_positions() {
+    use relay_planner::engine::state::MissionState;
+    let (state, mut kept) = saved_at_slot_10();
+    let back = MissionState::from_json(&state.to_json()).expect("its own file reads back");
+    assert_eq!(back, state);
+    // No node ran for slots 11..14; the new one starts during slot 15.
+    let (mut e, out) = Engine::resume(&short(), back, "/uav1/relay_planner", 14.2).unwrap();
+    let republished = plans(&out);
+    assert_eq!(republished.len(), 1, "the plan in force is published again");
+    assert_eq!(republished[0].plan_id, 2);
+    let logs = format!("{out:?}");
+    assert!(
+        logs.contains("slots 11..14 passed while no node ran"),
+        "{logs}"
+    );
+    assert!(
+        logs.contains("resumed the saved mission at slot 15 of 40"),
+        "{logs}"
+    );
+    assert_eq!(
+        e.scenario().eavesdroppers_xy_m,
+        vec![Vector2::new(150.0, -150.0)]
+    );
+    // The mission that kept flying: its ledger after slot 14 is the resumed one's.
+    fly(&mut kept, 10, 13);
+    assert_eq!(e.flown(), kept.flown());
+    // Slot 15 is flown from the saved plan, and a replan from the current slot follows.
+    let out = drive(&mut e, 14.2, Input::Tick);
+    let sp = setpoints(&out);
+    assert_eq!(sp.len(), 1, "{out:?}");
+    assert_eq!((sp[0].slot, sp[0].plan_id), (15, 2));
+    let plan = &state.plan;
+    let i = (15 - plan.first_slot + 1) as usize;
+    assert_eq!(sp[0].position_m, plan.plan.position_m[i]);
+    let reqs = requests(&out);
+    assert_eq!(reqs.len(), 1, "{out:?}");
+    assert_eq!(reqs[0].trigger, "resumed");
+    assert_eq!(reqs[0].first_slot, 16);
+    let next = drive(&mut e, 15.0, Input::Tick);
+    let taken = plans(&next);
+    assert_eq!(taken.len(), 1, "{next:?}");
+    assert_eq!(
+        (taken[0].first_slot, taken[0].plan_id),
+        (16, state.next_plan_id)
+    );
+}
+
+#[test]
+fn a_state_of_another_node_mission_or_format_or_one_that_breaks_a_limit_is_refused() {
+    use relay_planner::engine::state::{MissionState, StateError};
+    let (state, _) = saved_at_slot_10();
+    let node = "/uav1/relay_planner";
+    let resume = |s: MissionState, now: f64| Engine::resume(&short(), s, node, now).map(|_| ());
+    let err = Engine::resume(&short(), state.clone(), "/uav2/relay_planner", 11.0).unwrap_err();
+    assert!(matches!(err, StateError::OtherNode { .. }), "{err}");
+    assert!(err.to_string().contains("/uav1/relay_planner"), "{err}");
+    let mut longer = short();
+    longer.horizon_s = 80.0;
+    let err = Engine::resume(&longer, state.clone(), node, 11.0).unwrap_err();
+    assert!(err.to_string().contains("horizon_s = 40"), "{err}");
+    for text in [
+        "",
+        "{}",
+        "[1, 2]",
+        "not json",
+        "{\"format\": \"something else\"}",
+    ] {
+        let err = MissionState::from_json(text).unwrap_err();
+        assert!(matches!(err, StateError::NotAState(_)), "{text}: {err}");
+    }
+    let newer = state.to_json().replace("\"version\":1", "\"version\":2");
+    assert_eq!(
+        MissionState::from_json(&newer).unwrap_err(),
+        StateError::Version { found: 2 }
+    );
+    // A plan that jumps 5 km in a slot breaks the speed limit: never flown.
+    let mut jump = state.clone();
+    jump.plan.plan.position_m[20].x += 5000.0;
+    let err = resume(jump, 11.0).unwrap_err();
+    assert!(err.to_string().contains("its plan breaks"), "{err}");
+    let mut short_plan = state.clone();
+    short_plan.plan.first_slot += 1;
+    let err = resume(short_plan, 11.0).unwrap_err();
+    assert!(err.to_string().contains("covers slots"), "{err}");
+    let mut spent = state.clone();
+    spent.flown.relay_j = -1.0;
+    assert!(resume(spent, 11.0)
+        .unwrap_err()
+        .to_string()
+        .contains("ledger"));
+    let err = resume(state.clone(), -5.0).unwrap_err();
+    assert!(err.to_string().contains("another clock"), "{err}");
+    // Past its end: complete, nothing more flown.
+    let (mut e, _) = Engine::resume(&short(), state, node, 100.0).unwrap();
+    let out = drive(&mut e, 100.0, Input::Tick);
+    assert!(e.is_complete() && setpoints(&out).is_empty(), "{out:?}");
+    assert_eq!(e.flown().slots, 40);
+}

@@ -14,7 +14,7 @@ use crate::model::evaluate::SlotFigures;
 pub const SPENT_BUDGET_SHARE: f64 = 1e-9;
 
 /// Totals over the flown slots.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Ledger {
     /// Slots flown (setpoints sent).
     pub slots: u32,

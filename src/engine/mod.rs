@@ -22,6 +22,7 @@
 pub mod fallback;
 mod ledger;
 pub mod leg;
+pub mod state;
 
 use std::collections::BTreeMap;
 

@@ -1,0 +1,303 @@
+//! The mission state a door saves so that a restarted node resumes the same mission: the
+//! plan in force, the slots flown and their ledger, and the live parameters and positions
+//! (the relay buffer is the plan's, from its evaluation). Pure: the door reads and writes
+//! the bytes ([`MissionState::to_json`], [`MissionState::from_json`]).
+//!
+//! What is not saved is rebuilt: a solve in flight or a plan waiting for its slot is asked
+//! for again (the resumed engine wants a replan), odometry comes from the topic again.
+
+use nalgebra::Vector2;
+use serde::{Deserialize, Serialize};
+use thiserror::Error;
+
+use super::{ActivePlan, Engine, EngineConfig, Ledger, Leg, Level, Output};
+use crate::model::validate::validate_with;
+use crate::model::{evaluate, Plan, Scenario};
+
+/// What the first field of a state file says it is.
+pub const FORMAT: &str = "relay_planner mission state";
+/// The layout this build reads and writes.
+pub const VERSION: u32 = 1;
+
+/// Why a state file was refused.
+#[derive(Debug, Error, PartialEq)]
+pub enum StateError {
+    #[error("not a relay_planner mission state ({0})")]
+    NotAState(String),
+    #[error("state version {found}; this build reads version {VERSION}")]
+    Version { found: u32 },
+    #[error("written by node {written_by}, not by this node ({this_node})")]
+    OtherNode {
+        written_by: String,
+        this_node: String,
+    },
+    #[error(
+        "its mission has {name} = {saved}, the parameters here give {here}: a mission \
+         parameter cannot change mid-mission (remove the file to start a new mission)"
+    )]
+    OtherMission {
+        name: &'static str,
+        saved: String,
+        here: String,
+    },
+    #[error("inconsistent: {0}")]
+    Inconsistent(String),
+}
+
+/// The plan in force, as saved (its evaluation is recomputed on resume).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SavedPlan {
+    pub plan_id: u32,
+    pub first_slot: u32,
+    pub plan: Plan,
+    pub scenario: Scenario,
+    pub iterations: u32,
+    pub solve_time_s: f64,
+    pub trigger: String,
+    pub status: String,
+    /// The safe fallback (no planner leg made it): a replan from it starts cold.
+    pub fallback: bool,
+}
+
+/// A mission in flight, as a door saves it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct MissionState {
+    /// [`FORMAT`].
+    pub format: String,
+    /// [`VERSION`].
+    pub version: u32,
+    /// Fully qualified name of the node that flies it.
+    pub node: String,
+    /// Start of slot 1, door clock (ROS time), s.
+    pub mission_start_s: f64,
+    /// Live parameters and positions (what the next plan is made with).
+    pub scenario: Scenario,
+    pub plan: SavedPlan,
+    /// The last slot whose setpoint was sent.
+    pub last_setpoint_slot: u32,
+    pub flown: Ledger,
+    /// Final velocity of the mission (its first plan's), kept by replans.
+    pub final_velocity_mps: Option<Vector2<f64>>,
+    pub next_plan_id: u32,
+    pub plans_published: u32,
+    pub complete: bool,
+}
+
+impl MissionState {
+    pub fn to_json(&self) -> String {
+        // Plain data (numbers, strings, vectors): serialization cannot fail.
+        serde_json::to_string(self).unwrap_or_default()
+    }
+
+    /// Parses a saved state; checks only that it is one, of this version.
+    pub fn from_json(text: &str) -> Result<MissionState, StateError> {
+        let value: serde_json::Value =
+            serde_json::from_str(text).map_err(|e| StateError::NotAState(e.to_string()))?;
+        if value.get("format").and_then(|f| f.as_str()) != Some(FORMAT) {
+            return Err(StateError::NotAState(format!(
+                "no \"format\": \"{FORMAT}\""
+            )));
+        }
+        let found = value.get("version").and_then(|v| v.as_u64()).unwrap_or(0);
+        if found != u64::from(VERSION) {
+            return Err(StateError::Version {
+                found: u32::try_from(found).unwrap_or(u32::MAX),
+            });
+        }
+        serde_json::from_value(value).map_err(|e| StateError::NotAState(e.to_string()))
+    }
+}
+
+impl Engine {
+    /// The mission state to save, once the mission has a plan (`node`: the door's fully
+    /// qualified node name).
+    pub fn mission_state(&self, node: &str) -> Option<MissionState> {
+        let cur = self.current.as_ref()?;
+        Some(MissionState {
+            format: FORMAT.into(),
+            version: VERSION,
+            node: node.into(),
+            mission_start_s: self.mission_start_s?,
+            scenario: self.wanted.clone(),
+            plan: SavedPlan {
+                plan_id: cur.plan_id,
+                first_slot: cur.first_slot,
+                plan: cur.plan.clone(),
+                scenario: cur.scenario.clone(),
+                iterations: cur.iterations,
+                solve_time_s: cur.solve_time_s,
+                trigger: cur.trigger.clone(),
+                status: cur.status.clone(),
+                fallback: cur.leg.is_none(),
+            },
+            last_setpoint_slot: self.last_setpoint_slot,
+            flown: self.diag.flown,
+            final_velocity_mps: self.final_velocity,
+            next_plan_id: self.next_plan_id,
+            plans_published: self.diag.plans_published,
+            complete: self.complete,
+        })
+    }
+
+    /// The engine of a saved mission, resumed at `now_s` by node `node` started with the
+    /// parameters `launch`, and what to publish at once (the plan in force again, logs).
+    ///
+    /// Refused: a state of another node, or of a mission with other `slot_s` or
+    /// `horizon_s`; a scenario or plan that breaks a limit; a mission that starts after
+    /// `now_s`. Otherwise the saved live parameters and positions win over `launch` (those
+    /// that differ are logged). The slots that passed while no node ran are counted as
+    /// flown under the plan in force (its plan was published whole, and the budgets must hold
+    /// whatever the transmitters did), and a replan from the current slot is wanted.
+    pub fn resume(
+        launch: &Scenario,
+        state: MissionState,
+        node: &str,
+        now_s: f64,
+    ) -> Result<(Engine, Vec<Output>), StateError> {
+        if state.node != node {
+            return Err(StateError::OtherNode {
+                written_by: state.node,
+                this_node: node.into(),
+            });
+        }
+        let s = &state.scenario;
+        for (name, saved, here) in [
+            ("slot_s", s.slot_s, launch.slot_s),
+            ("horizon_s", s.horizon_s, launch.horizon_s),
+        ] {
+            if saved != here {
+                return Err(StateError::OtherMission {
+                    name,
+                    saved: saved.to_string(),
+                    here: here.to_string(),
+                });
+            }
+        }
+        let bad = |what: String| StateError::Inconsistent(what);
+        crate::params::validate_scenario(s).map_err(|e| bad(format!("its scenario: {e}")))?;
+        let p = &state.plan;
+        let mission_slots = s.slots() as u32;
+        let last_slot = (p.first_slot as usize + p.plan.slots()).saturating_sub(1);
+        if p.first_slot == 0 || last_slot != mission_slots as usize {
+            return Err(bad(format!(
+                "its plan covers slots {}..{last_slot}, the mission 1..{mission_slots}",
+                p.first_slot
+            )));
+        }
+        if state.last_setpoint_slot > mission_slots || state.last_setpoint_slot + 1 < p.first_slot {
+            return Err(bad(format!(
+                "last slot sent {} with a plan from slot {}",
+                state.last_setpoint_slot, p.first_slot
+            )));
+        }
+        // The start-up plan ends as it starts (v[N] = v[0]); a replan at the velocity it was
+        // made for, which was checked then: its limits are checked here.
+        let final_velocity = (p.first_slot > 1).then(|| p.plan.velocity_mps.last().copied());
+        let mut violations: Vec<String> =
+            validate_with(&p.scenario, &p.plan, final_velocity.flatten())
+                .iter()
+                .chain(&super::fallback::limit_breaches(s, &p.plan))
+                .map(|v| v.to_string())
+                .collect();
+        violations.truncate(3);
+        if !violations.is_empty() {
+            return Err(bad(format!("its plan breaks {}", violations.join("; "))));
+        }
+        let f = &state.flown;
+        let figures = [
+            f.flown_s,
+            f.secrecy_bits,
+            f.propulsion_j,
+            f.source_j,
+            f.relay_j,
+        ];
+        if figures.iter().any(|x| !x.is_finite() || *x < 0.0) {
+            return Err(bad(format!("its ledger {f:?}")));
+        }
+        if !(state.mission_start_s.is_finite() && state.mission_start_s <= now_s) {
+            return Err(bad(format!(
+                "its mission starts at {} s, not before now ({now_s} s): another clock?",
+                state.mission_start_s
+            )));
+        }
+
+        let mut out = Vec::new();
+        let differ: Vec<&str> = crate::params::parameters(launch)
+            .into_iter()
+            .filter(|(name, value)| crate::params::get_parameter(s, name).as_ref() != Some(value))
+            .map(|(name, _)| name)
+            .collect();
+        if !differ.is_empty() {
+            out.push(Output::Log(
+                Level::Info,
+                format!(
+                    "the saved mission's values of {} are kept over the parameters given",
+                    differ.join(", ")
+                ),
+            ));
+        }
+        let mut engine = Engine::new(s.clone(), EngineConfig::from_scenario(s));
+        let leg = (!p.fallback).then(|| Leg::first("resumed".into(), false, false, 1, 1));
+        engine.current = Some(ActivePlan {
+            plan_id: p.plan_id,
+            first_slot: p.first_slot,
+            evaluation: evaluate(&p.scenario, &p.plan),
+            plan: p.plan.clone(),
+            scenario: p.scenario.clone(),
+            iterations: p.iterations,
+            solve_time_s: p.solve_time_s,
+            trigger: p.trigger.clone(),
+            status: p.status.clone(),
+            leg,
+        });
+        engine.mission_start_s = Some(state.mission_start_s);
+        engine.last_setpoint_slot = state.last_setpoint_slot;
+        engine.diag.flown = state.flown;
+        engine.diag.plans_published = state.plans_published;
+        engine.diag.solver_status = "resumed".into();
+        engine.final_velocity = state.final_velocity_mps;
+        engine.next_plan_id = state.next_plan_id.max(p.plan_id + 1);
+        engine.complete = state.complete;
+        engine.diag.mission_complete = state.complete;
+
+        // The slots that began while no node ran, up to the one before the current.
+        let now_slot = engine.slot_at(now_s).unwrap_or(1);
+        let missed_to = now_slot.saturating_sub(1).min(mission_slots);
+        let missed_from = engine.last_setpoint_slot + 1;
+        for slot in missed_from..=missed_to {
+            if let Some(sp) = engine.setpoint(slot) {
+                engine.record_flown(&sp);
+            }
+        }
+        if missed_to >= missed_from {
+            engine.last_setpoint_slot = missed_to;
+            out.push(Output::Log(
+                Level::Warn,
+                format!(
+                    "slots {missed_from}..{missed_to} passed while no node ran: counted as \
+                     flown under plan {}",
+                    p.plan_id
+                ),
+            ));
+        }
+        out.push(Output::Log(
+            Level::Info,
+            format!(
+                "resumed the saved mission at slot {now_slot} of {mission_slots} with plan {}",
+                p.plan_id
+            ),
+        ));
+        if let Some(cur) = engine.current.clone() {
+            out.push(Output::Plan {
+                plan: Box::new(cur),
+                mission_start_s: state.mission_start_s,
+                flown: engine.diag.flown,
+            });
+        }
+        if !engine.complete {
+            engine.want_replan("resumed".into());
+        }
+        out.push(Output::Diagnostics(engine.diagnostics()));
+        Ok((engine, out))
+    }
+}
