@@ -19,3 +19,4 @@ pub mod plot;
 pub mod profile;
 pub mod ros;
 pub mod ros_args;
+pub mod text_file;

@@ -27,6 +27,10 @@ pub const NODE_NAME: &str = "relay_planner";
 /// The ROS 2 clock parameter every node has; accepted and ignored by the scenario.
 const USE_SIM_TIME: &str = "use_sim_time";
 
+/// The node's mission state file (read-only, read at start-up); accepted and ignored by the
+/// scenario.
+pub const STATE_FILE: &str = "state_file";
+
 /// Why a parameter, a scenario or a parameter file was rejected.
 ///
 /// The messages are meant for the user as they are: they name the file (when there is
@@ -593,6 +597,11 @@ fn assign(s: &mut Scenario, name: &str, v: &ParamValue) -> Result<(), ParamsErro
         USE_SIM_TIME => {
             to_bool(name, v)?;
         }
+        STATE_FILE => {
+            if !matches!(v, ParamValue::String(_)) {
+                return Err(wrong_type(name, "string", v));
+            }
+        }
         _ => return Err(unknown(name)),
     }
     Ok(())
@@ -608,7 +617,10 @@ fn unknown(name: &str) -> ParamsError {
 /// The known name closest to `name` by edit distance, if it is plausibly a typo of it or
 /// `name` is a prefix of it (`horizon` for `horizon_s`).
 fn suggest(name: &str) -> Option<&'static str> {
-    let candidates = PARAMETERS.iter().map(|p| p.name).chain([USE_SIM_TIME]);
+    let candidates = PARAMETERS
+        .iter()
+        .map(|p| p.name)
+        .chain([USE_SIM_TIME, STATE_FILE]);
     let (best, distance) = candidates
         .map(|c| (c, strsim::levenshtein(name, c)))
         .min_by_key(|&(_, d)| d)?;
@@ -1176,29 +1188,18 @@ pub fn load_scenario(path: &Path) -> Result<Scenario, ParamsError> {
 /// The text of a parameter file, refused unread when larger than
 /// [`limits::MAX_TEXT_FILE_BYTES`].
 pub fn read_parameter_file(path: &Path) -> Result<String, ParamsError> {
-    use std::io::Read;
-    let io = |error| ParamsError::Io {
-        path: path.to_owned(),
-        error,
-    };
     let limit = limits::MAX_TEXT_FILE_BYTES;
-    let mut bytes = Vec::new();
-    // Read at most one byte past the limit: a FIFO or /dev/zero has no size to ask first.
-    std::fs::File::open(path)
-        .map_err(io)?
-        .take(limit + 1)
-        .read_to_end(&mut bytes)
-        .map_err(io)?;
-    if bytes.len() as u64 > limit {
-        let bytes = std::fs::metadata(path).map_or(limit + 1, |m| m.len().max(limit + 1));
-        return Err(ParamsError::TooLarge {
+    crate::text_file::read_text(path, limit).map_err(|e| match e {
+        crate::text_file::ReadError::Io(error) => ParamsError::Io {
+            path: path.to_owned(),
+            error,
+        },
+        crate::text_file::ReadError::TooLarge { bytes } => ParamsError::TooLarge {
             path: path.to_owned(),
             bytes,
             limit,
-        });
-    }
-    String::from_utf8(bytes)
-        .map_err(|e| io(std::io::Error::new(std::io::ErrorKind::InvalidData, e)))
+        },
+    })
 }
 
 /// A node name as a YAML key: plain when safe (`relay_planner`, `/**`, `/ns/node`), else
@@ -1364,6 +1365,23 @@ mod tests {
 /// The `use_sim_time` value a parameter file sets for this node, if any (node section over
 /// `/**`); `None` when absent or unreadable (`parse_scenario` reports errors).
 pub fn use_sim_time_in(yaml: &str) -> Option<bool> {
+    match startup_value_in(yaml, USE_SIM_TIME)? {
+        Value::Bool(b) => Some(b),
+        _ => None,
+    }
+}
+
+/// The `state_file` a parameter file sets for this node, if any (as [`use_sim_time_in`]).
+pub fn state_file_in(yaml: &str) -> Option<String> {
+    match startup_value_in(yaml, STATE_FILE)? {
+        Value::String(path) => Some(path),
+        _ => None,
+    }
+}
+
+/// The value of a start-up parameter (not part of the scenario) a parameter file sets for
+/// this node: the node section's over the `/**` one's.
+fn startup_value_in(yaml: &str, wanted: &str) -> Option<Value> {
     let doc: Value = serde_yaml_ng::from_str(yaml).ok()?;
     let Value::Mapping(top) = doc else {
         return None;
@@ -1379,10 +1397,8 @@ pub fn use_sim_time_in(yaml: &str) -> Option<bool> {
         let mut entries = Vec::new();
         flatten(params, "", &mut entries);
         for (name, value) in &entries {
-            if name == USE_SIM_TIME {
-                if let Value::Bool(b) = value {
-                    found = Some(*b);
-                }
+            if name == wanted {
+                found = Some(value.clone());
             }
         }
     }

@@ -23,6 +23,7 @@ mod markers;
 pub mod names;
 pub mod outputs;
 pub mod parameters;
+mod state_file;
 pub mod type_description;
 
 use std::net::Ipv4Addr;
@@ -67,6 +68,11 @@ pub enum NodeError {
     Setup { what: String, detail: String },
     #[error("async runtime: {0}")]
     Runtime(#[from] std::io::Error),
+    #[error("state file {}: {reason}", path.display())]
+    StateFile {
+        path: std::path::PathBuf,
+        reason: String,
+    },
 }
 
 fn setup<E: std::fmt::Debug>(what: impl Into<String>) -> impl FnOnce(E) -> NodeError {
@@ -152,26 +158,42 @@ async fn next_if_some<S: futures::Stream + Unpin>(s: &mut Option<S>) -> Option<S
     }
 }
 
-/// The scenario from `--params-file` and `-p` arguments, and `use_sim_time`.
-fn scenario_from_args(ros: &Parsed, node_name: &str) -> Result<(Scenario, bool), NodeError> {
+/// What the node starts with: the scenario from `--params-file` and `-p` arguments, and the
+/// start-up parameters beside it.
+struct Startup {
+    scenario: Scenario,
+    use_sim_time: bool,
+    /// Empty: no state file.
+    state_file: String,
+}
+
+fn startup_from_args(ros: &Parsed, node_name: &str) -> Result<Startup, NodeError> {
     let mut scenario = Scenario::paper();
     let mut use_sim_time = false;
+    let mut state_file = String::new();
     for file in &ros.params_files {
         let text = params::read_parameter_file(file)?;
         scenario = params::parse_scenario_onto(&scenario, &text, &file.display().to_string())?;
         use_sim_time = params::use_sim_time_in(&text).unwrap_or(use_sim_time);
+        state_file = params::state_file_in(&text).unwrap_or(state_file);
     }
     let overrides: Vec<(String, ParamValue)> = ros
         .params_for(node_name)
         .map(|p| (p.name.clone(), p.value.clone()))
         .collect();
     for (name, value) in &overrides {
-        if name == "use_sim_time" {
-            use_sim_time = matches!(value, ParamValue::Bool(true));
+        match (name.as_str(), value) {
+            ("use_sim_time", v) => use_sim_time = matches!(v, ParamValue::Bool(true)),
+            (params::STATE_FILE, ParamValue::String(path)) => state_file = path.clone(),
+            _ => {}
         }
     }
     let scenario = params::apply_overrides(&scenario, &overrides)?;
-    Ok((scenario, use_sim_time))
+    Ok(Startup {
+        scenario,
+        use_sim_time,
+        state_file,
+    })
 }
 
 const fn reliable(durability: Durability, depth: usize) -> QosProfile {
@@ -207,7 +229,21 @@ struct Outputs {
 async fn run_async(ros: Parsed) -> Result<(), NodeError> {
     let node_name = ros.effective_node_name().to_string();
     let namespace = ros.effective_namespace().to_string();
-    let (scenario, use_sim_time) = scenario_from_args(&ros, &node_name)?;
+    let Startup {
+        scenario,
+        use_sim_time,
+        state_file,
+    } = startup_from_args(&ros, &node_name)?;
+    // The saved mission is read before the node joins the graph: a refused file stops it
+    // before anything is announced.
+    let state_path = (!state_file.is_empty()).then(|| std::path::PathBuf::from(&state_file));
+    let saved = match &state_path {
+        Some(path) => state_file::load(path).map_err(|reason| NodeError::StateFile {
+            path: path.clone(),
+            reason,
+        })?,
+        None => None,
+    };
     let domain_id = ros_args::domain_id_from_env(std::env::var("ROS_DOMAIN_ID").ok().as_deref())?;
     let env = |name: &str| std::env::var(name).ok();
     let discovery = discovery::from_env(
@@ -254,6 +290,7 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
     let store = parameters::Store {
         scenario: Arc::clone(&shared),
         use_sim_time,
+        state_file: state_file.clone(),
         mission_active: Arc::clone(&mission_active),
     };
     let parameter_task = tokio::spawn(parameter_services.serve(store, param_tx));
@@ -432,7 +469,6 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
             .map(|s| s.frame_id.clone())
             .unwrap_or_else(|_| "map".into())
     };
-    let mut engine = Engine::new(scenario.clone(), EngineConfig::from_scenario(&scenario));
     let (solve_tx, mut solve_rx) =
         mpsc::unbounded_channel::<(u64, Result<Box<crate::planner::PlanOutcome>, String>, f64)>();
     // The stop flag of the solve in flight (one at a time), raised by `CancelSolve`.
@@ -449,16 +485,35 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
         });
         stop
     };
-    let mut pending = engine.start(now_s(sim_now));
-    log(
-        &node,
-        Level::Info,
-        &format!(
-            "planning the start-up mission: T = {} s, {} slots",
-            scenario.horizon_s,
-            scenario.slots()
-        ),
-    );
+    let (mut engine, mut pending) = match saved {
+        Some(state) => {
+            let (engine, out) = Engine::resume(&scenario, state, &full_name, now_s(sim_now))
+                .map_err(|e| NodeError::StateFile {
+                    path: state_path.clone().unwrap_or_default(),
+                    reason: e.to_string(),
+                })?;
+            // The parameter services serve the resumed mission's values.
+            if let Ok(mut live) = shared.lock() {
+                *live = engine.scenario().clone();
+            }
+            (engine, out)
+        }
+        None => {
+            let mut engine = Engine::new(scenario.clone(), EngineConfig::from_scenario(&scenario));
+            let out = engine.start(now_s(sim_now));
+            log(
+                &node,
+                Level::Info,
+                &format!(
+                    "planning the start-up mission: T = {} s, {} slots",
+                    scenario.horizon_s,
+                    scenario.slots()
+                ),
+            );
+            (engine, out)
+        }
+    };
+    let mut saver = state_path.map(|p| state_file::Saver::new(p, full_name.clone()));
     let mut src_stream = Box::pin(sub_src.async_stream());
     let mut dst_stream = Box::pin(sub_dst.async_stream());
     let mut eve_stream = Box::pin(sub_eve.async_stream());
@@ -532,6 +587,9 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
             },
         };
         pending = engine.handle(now_s(sim_now), input);
+        if let Some(e) = saver.as_mut().and_then(|s| s.save(&engine)) {
+            log(&node, Level::Warn, &e);
+        }
         mission_active.store(!engine.is_complete(), std::sync::atomic::Ordering::SeqCst);
         if let Some(id) = replan_reply.take() {
             let response = replan_response(&engine, &pending);

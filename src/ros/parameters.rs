@@ -28,7 +28,7 @@ use tokio::sync::mpsc::UnboundedSender;
 
 use crate::engine::{mission_parameter_refusal, MISSION_PARAMETERS};
 use crate::model::Scenario;
-use crate::params::{self, Bounds, ParamValue};
+use crate::params::{self, Bounds, ParamValue, STATE_FILE};
 
 /// The one node parameter that is not part of the scenario.
 pub const USE_SIM_TIME: &str = "use_sim_time";
@@ -36,11 +36,14 @@ pub const USE_SIM_TIME: &str = "use_sim_time";
 /// `rcl_interfaces/msg/ParameterType` of "not set".
 const NOT_SET: u8 = ParameterType::NotSet as u8;
 
-/// The node's parameters: the live scenario (shared with the node) and `use_sim_time`.
+/// The node's parameters: the live scenario (shared with the node), and the start-up
+/// ones `use_sim_time` and `state_file`.
 #[derive(Clone)]
 pub struct Store {
     pub scenario: Arc<Mutex<Scenario>>,
     pub use_sim_time: bool,
+    /// The mission state file (empty: none).
+    pub state_file: String,
     /// Whether a mission is planned or flying (the node keeps it current): then the
     /// [`MISSION_PARAMETERS`] are refused.
     pub mission_active: Arc<AtomicBool>,
@@ -57,13 +60,13 @@ impl Store {
         self.live().clone()
     }
 
-    /// Every declared name, in table order, `use_sim_time` last.
+    /// Every declared name, in table order, `state_file` and `use_sim_time` last.
     pub fn names(&self) -> Vec<String> {
         let s = self.snapshot();
         params::parameters(&s)
             .into_iter()
             .map(|(n, _)| n.to_string())
-            .chain(std::iter::once(USE_SIM_TIME.to_string()))
+            .chain([STATE_FILE.to_string(), USE_SIM_TIME.to_string()])
             .collect()
     }
 
@@ -71,6 +74,9 @@ impl Store {
     pub fn value(&self, name: &str) -> Option<ParamValue> {
         if name == USE_SIM_TIME {
             return Some(ParamValue::Bool(self.use_sim_time));
+        }
+        if name == STATE_FILE {
+            return Some(ParamValue::String(self.state_file.clone()));
         }
         params::get_parameter(&self.snapshot(), name)
     }
@@ -102,6 +108,12 @@ pub fn set_one(s: &mut Scenario, name: &str, value: &RosValue) -> Result<(), Str
         return Err(format!(
             "parameter '{USE_SIM_TIME}' is read only: the clock is chosen at start-up \
              (-p use_sim_time:=true or a parameter file)"
+        ));
+    }
+    if name == STATE_FILE {
+        return Err(format!(
+            "parameter '{STATE_FILE}' is read only: the mission state file is chosen at \
+             start-up (-p state_file:=PATH or a parameter file)"
         ));
     }
     if params::get_parameter(s, name).is_none() {
@@ -172,6 +184,14 @@ pub fn descriptor(store: &Store, name: &str) -> raw::ParameterDescriptor {
     d.r#type = type_code(&value);
     if name == USE_SIM_TIME {
         d.description = "use the /clock topic's time (rosgraph_msgs/msg/Clock)".into();
+        d.additional_constraints = "read at start-up".into();
+        d.read_only = true;
+        return d;
+    }
+    if name == STATE_FILE {
+        d.description = "file the mission state is saved to at every plan and slot, and \
+                         resumed from at start-up (empty: none)"
+            .into();
         d.additional_constraints = "read at start-up".into();
         d.read_only = true;
         return d;
@@ -418,6 +438,7 @@ mod tests {
         Store {
             scenario: Arc::new(Mutex::new(Scenario::paper())),
             use_sim_time: false,
+            state_file: String::new(),
             mission_active: Arc::new(AtomicBool::new(false)),
         }
     }
@@ -440,6 +461,11 @@ mod tests {
         let th = descriptor(&st, "replan_threshold_m");
         assert_eq!(th.floating_point_range[0].from_value, 0.0);
         assert!(descriptor(&st, USE_SIM_TIME).read_only);
+        assert!(descriptor(&st, STATE_FILE).read_only);
+        assert_eq!(
+            descriptor(&st, STATE_FILE).r#type,
+            ParameterType::String as u8
+        );
         assert_eq!(descriptor(&st, "no_such").r#type, NOT_SET);
     }
 
@@ -468,6 +494,10 @@ mod tests {
             .try_set(&[(USE_SIM_TIME.into(), RosValue::Boolean(true))])
             .unwrap_err();
         assert!(sim.contains("read only"), "{sim}");
+        let state = st
+            .try_set(&[(STATE_FILE.into(), RosValue::String("/tmp/x".into()))])
+            .unwrap_err();
+        assert!(state.contains("'state_file' is read only"), "{state}");
         let wrong = st
             .try_set(&[("c2".into(), RosValue::String("x".into()))])
             .unwrap_err();

@@ -6,7 +6,9 @@ CLI makes. Run with the environment of scripts/setup_ros_venv.sh:
     source build/ros/env.sh && python -m pytest tests/ros -v
 """
 
+import json
 import math
+import re
 import signal
 import time
 
@@ -19,7 +21,7 @@ from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from std_srvs.srv import Trigger
 
-from relay_planner.msg import RelayPlan
+from relay_planner.msg import RelayPlan, SlotSetpoint
 from test_node import LATCHED, Node_, call, spin_until
 
 VOLATILE = QoSProfile(depth=10, durability=DurabilityPolicy.VOLATILE, reliability=ReliabilityPolicy.RELIABLE)
@@ -150,6 +152,52 @@ def test_a_fleet_is_one_namespace_per_uav(ros):
         uav1.stop()
         uav2.stop()
     assert "uav1.relay_planner" in uav1.text(), "console lines carry the logger name"
+
+
+def test_a_killed_node_resumes_its_mission_from_the_state_file(ros, tmp_path):
+    """With state_file, a node killed without a chance to clean up (SIGKILL) and started
+    again flies the same mission on from the current slot, with the saved plan, instead of a
+    new mission from slot 1; a file that is not a mission state stops it with the reason."""
+    state = tmp_path / "mission.json"
+    args = ["-r", "__ns:=/resume", "-p", f"state_file:={state}"]
+    setpoints, plans = [], []
+    ros.create_subscription(SlotSetpoint, "/resume/relay/setpoint", setpoints.append, VOLATILE)
+    ros.create_subscription(RelayPlan, "/resume/relay/plan", plans.append, LATCHED)
+    first = Node_(horizon=60.0, extra=args)
+    try:
+        assert spin_until(ros, lambda: len(setpoints) >= 3, 60), first.text()
+        first.proc.kill()
+        first.proc.wait(timeout=5)
+    finally:
+        first.stop()
+    saved = json.loads(state.read_text())
+    assert saved["format"] == "relay_planner mission state", saved.keys()
+    assert saved["node"] == "/resume/relay_planner"
+    killed_in = max(sp.slot for sp in setpoints)
+    start = plans[-1].mission_start
+    time.sleep(2.0)
+    setpoints.clear()
+    plans.clear()
+    second = Node_(horizon=60.0, extra=args)
+    try:
+        assert spin_until(ros, lambda: setpoints and plans, 30), second.text()
+        log = second.text()
+        assert "planning the start-up mission" not in log, log
+        resumed = re.search(r"resumed the saved mission at slot (\d+) of 60 with plan (\d+)", log)
+        assert resumed, log
+        assert int(resumed.group(1)) >= killed_in + 2, (killed_in, log)
+        assert int(resumed.group(2)) == saved["plan"]["plan_id"], log
+        assert min(sp.slot for sp in setpoints) >= killed_in + 2, [sp.slot for sp in setpoints]
+        assert (plans[0].mission_start.sec, plans[0].mission_start.nanosec) == (start.sec, start.nanosec)
+    finally:
+        second.stop()
+    state.write_text("not a state")
+    third = Node_(horizon=60.0, extra=args)
+    try:
+        assert third.proc.wait(timeout=20) != 0, third.text()
+        assert f"state file {state}: not a relay_planner mission state" in third.text(), third.text()
+    finally:
+        third.stop()
 
 
 def test_sigterm_leaves_the_graph_within_two_seconds(ros):

@@ -1,0 +1,82 @@
+//! The node's mission state file (`state_file`): read at start-up to resume the mission it
+//! holds, written (whole, then renamed into place) at every plan change and slot.
+
+use std::path::{Path, PathBuf};
+
+use crate::engine::state::MissionState;
+use crate::engine::Engine;
+use crate::model::limits::MAX_TEXT_FILE_BYTES;
+use crate::text_file::{read_text, ReadError};
+
+/// The saved mission in `path`, `None` if there is no file yet (a new mission). Refused
+/// (with the reason): an unreadable file, one over [`MAX_TEXT_FILE_BYTES`], one that is
+/// not a mission state of this version, and a folder in which no state can be written.
+pub fn load(path: &Path) -> Result<Option<MissionState>, String> {
+    if !path.exists() {
+        return crate::output::check_writable_file(path)
+            .map(|()| None)
+            .map_err(|e| format!("cannot be written: {e}"));
+    }
+    let text = read_text(path, MAX_TEXT_FILE_BYTES).map_err(|e| match e {
+        ReadError::Io(e) => format!("cannot be read: {e}"),
+        ReadError::TooLarge { bytes } => format!(
+            "{bytes} bytes, more than the limit of {MAX_TEXT_FILE_BYTES} bytes of a state file"
+        ),
+    })?;
+    MissionState::from_json(&text)
+        .map(Some)
+        .map_err(|e| e.to_string())
+}
+
+/// Writes the engine's mission state when it changed (a new plan, a slot, the mission's
+/// end). A failed write is reported once until one succeeds again; the mission flies on.
+pub struct Saver {
+    path: PathBuf,
+    node: String,
+    saved: Option<(u32, u32, bool)>,
+    failing: bool,
+}
+
+impl Saver {
+    pub fn new(path: PathBuf, node: String) -> Self {
+        Saver {
+            path,
+            node,
+            saved: None,
+            failing: false,
+        }
+    }
+
+    /// Saves if due; the error to log, the first time a write fails.
+    pub fn save(&mut self, engine: &Engine) -> Option<String> {
+        let key = (
+            engine.current().map(|c| c.plan_id)?,
+            engine.flown().slots,
+            engine.is_complete(),
+        );
+        if self.saved == Some(key) {
+            return None;
+        }
+        let state = engine.mission_state(&self.node)?;
+        let json = state.to_json();
+        match crate::output::write_set(&[(self.path.clone(), json.as_bytes())]) {
+            Ok(()) => {
+                self.saved = Some(key);
+                self.failing = false;
+                None
+            }
+            Err((path, e)) => {
+                // Tried again at the next change (slot), not at every event.
+                self.saved = Some(key);
+                let first = !self.failing;
+                self.failing = true;
+                first.then(|| {
+                    format!(
+                        "state file {}: not saved ({e}); trying again at every slot",
+                        path.display()
+                    )
+                })
+            }
+        }
+    }
+}
