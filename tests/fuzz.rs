@@ -1,6 +1,6 @@
 //! Mutation fuzzing of every door that reads outside bytes: the CDR decoders of the node's
-//! inputs and parameter services, the parameter-file parser and the bag readers (MCAP and
-//! SQLite3). Each target starts from the seed corpus in `tests/fuzz/corpus/` (regenerated
+//! inputs and parameter services, the parameter-file parser, the bag readers (MCAP and
+//! SQLite3) and the node's mission state file. Each target starts from the seed corpus in `tests/fuzz/corpus/` (regenerated
 //! by `cargo test --release --test fuzz -- --ignored write_corpus`), applies random byte
 //! mutations, and requires a value or a clear error: never a panic, and nothing accepted
 //! that breaks the rules. The `--ros-args` parser has its own in `tests/ros_args.rs`.
@@ -13,6 +13,8 @@ use std::path::{Path, PathBuf};
 
 use proptest::prelude::*;
 use relay_planner::bag::{open, BagError};
+use relay_planner::engine::state::MissionState;
+use relay_planner::engine::{fallback, Engine};
 use relay_planner::msgs::geometry_msgs::{Point, PointStamped, Pose, PoseArray, Quaternion};
 use relay_planner::msgs::nav_msgs::Odometry;
 use relay_planner::msgs::rosgraph_msgs::Clock;
@@ -274,6 +276,95 @@ proptest! {
     }
 }
 
+/// A number as JSON writes it: edge values and any finite double.
+fn json_number() -> impl Strategy<Value = String> {
+    prop_oneof![
+        Just("0".to_string()),
+        Just("-1".to_string()),
+        Just("1e300".to_string()),
+        Just("-1e300".to_string()),
+        Just("1e-300".to_string()),
+        Just("4294967296".to_string()),
+        any::<f64>()
+            .prop_filter("finite", |x| x.is_finite())
+            .prop_map(|x| format!("{x:e}")),
+    ]
+}
+
+/// `text` with the picked number tokens (by index among all of them) replaced.
+fn replace_numbers(text: &str, picks: &[(prop::sample::Index, String)]) -> String {
+    let bytes = text.as_bytes();
+    let mut spans = Vec::new();
+    let mut i = 0;
+    while i < bytes.len() {
+        let starts = bytes[i] == b'-' || bytes[i].is_ascii_digit();
+        let inside_word = i > 0 && (bytes[i - 1].is_ascii_alphanumeric() || bytes[i - 1] == b'_');
+        if starts && !inside_word {
+            let j = (i + 1..bytes.len())
+                .find(|&j| !(bytes[j].is_ascii_digit() || b".eE+-".contains(&bytes[j])))
+                .unwrap_or(bytes.len());
+            spans.push((i, j));
+            i = j;
+        } else {
+            i += 1;
+        }
+    }
+    let mut chosen: Vec<(usize, usize, &str)> = picks
+        .iter()
+        .filter(|_| !spans.is_empty())
+        .map(|(k, v)| {
+            let (a, b) = spans[k.index(spans.len())];
+            (a, b, v.as_str())
+        })
+        .collect();
+    chosen.sort_by_key(|c| std::cmp::Reverse(c.0));
+    chosen.dedup_by_key(|c| c.0);
+    let mut out = text.to_string();
+    for (a, b, v) in chosen {
+        out.replace_range(a..b, v);
+    }
+    out
+}
+
+/// The state seed: a short mission saved at slot 5, and when it is resumed.
+fn state_seed() -> (MissionState, f64) {
+    let text = fs::read_to_string(corpus("state").join("mission.json")).expect("state seed");
+    let state = MissionState::from_json(&text).expect("the seed is a state");
+    let now = state.mission_start_s + 7.5;
+    (state, now)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(cases(1000)))]
+
+    /// A mutated state file (bytes, or numbers replaced so that it still parses) is
+    /// refused, or resumed with a plan that keeps every limit.
+    #[test]
+    fn mutated_state_files_resume_or_are_refused(
+        ops in mutations(),
+        numbers in proptest::collection::vec((any::<prop::sample::Index>(), json_number()), 0..4),
+        bytewise in any::<bool>(),
+    ) {
+        let (seed, now) = state_seed();
+        let text = if bytewise {
+            String::from_utf8_lossy(&mutate(seed.to_json().as_bytes(), &ops)).into_owned()
+        } else {
+            replace_numbers(&seed.to_json(), &numbers)
+        };
+        let Ok(state) = MissionState::from_json(&text) else {
+            return Ok(());
+        };
+        match Engine::resume(&seed.scenario, state, &seed.node, now) {
+            Ok((e, _)) => {
+                let plan = &e.current().expect("a resumed mission has a plan").plan;
+                let breaches = fallback::limit_breaches(e.scenario(), plan);
+                prop_assert!(breaches.is_empty(), "{breaches:?}");
+            }
+            Err(err) => prop_assert!(!err.to_string().is_empty()),
+        }
+    }
+}
+
 /// Every seed is a good input: the fuzzers start from accepted bytes, not from noise.
 #[test]
 fn every_seed_is_accepted_unmutated() {
@@ -288,6 +379,47 @@ fn every_seed_is_accepted_unmutated() {
         let bag = open(&bag_seed(storage)).expect("seed bag");
         assert!(bag.messages.len() > 3, "{storage}");
     }
+    let (state, now) = state_seed();
+    Engine::resume(&state.scenario.clone(), state.clone(), &state.node, now).expect("resumed");
+}
+
+/// Writes the state seed (`cargo test --release --test fuzz -- --ignored write_state_corpus`).
+#[test]
+#[ignore]
+fn write_state_corpus() {
+    use relay_planner::engine::{EngineConfig, Input, Output};
+    let mut s = relay_planner::model::Scenario::paper();
+    s.horizon_s = 20.0;
+    s.start_xy_m = nalgebra::Vector2::new(-250.0, -200.0);
+    s.final_xy_m = nalgebra::Vector2::new(250.0, -200.0);
+    s.source_xy_m = nalgebra::Vector2::new(-200.0, 0.0);
+    s.destination_xy_m = nalgebra::Vector2::new(200.0, 0.0);
+    s.eavesdroppers_xy_m = vec![nalgebra::Vector2::new(50.0, -150.0)];
+    s.max_iterations = 5;
+    s.anytime = false;
+    let mut e = Engine::new(s, EngineConfig::default());
+    let mut out = e.start(0.0);
+    for t in 0..5 {
+        while let Some(req) = out.iter().find_map(|o| match o {
+            Output::SolveRequested(r) => Some(r.clone()),
+            _ => None,
+        }) {
+            let result = relay_planner::engine::solve(&req);
+            out = e.handle(
+                f64::from(t),
+                Input::SolveFinished {
+                    id: req.id,
+                    result,
+                    solve_time_s: 0.1,
+                },
+            );
+        }
+        out = e.handle(f64::from(t), Input::Tick);
+    }
+    let state = e.mission_state("/relay_planner").expect("a mission flies");
+    let dir = corpus("state");
+    fs::create_dir_all(&dir).unwrap();
+    fs::write(dir.join("mission.json"), state.to_json()).unwrap();
 }
 
 /// Crashes the fuzzers found, kept as tests.
