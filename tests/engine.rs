@@ -1113,3 +1113,17 @@ fn a_state_of_another_node_mission_or_format_or_one_that_breaks_a_limit_is_refus
     assert!(e.is_complete() && setpoints(&out).is_empty(), "{out:?}");
     assert_eq!(e.flown().slots, 40);
 }
+
+#[test]
+fn a_message_of_a_million_eavesdroppers_is_refused_with_its_count() {
+    let mut e = Engine::new(short(), replanning());
+    start(&mut e);
+    let out = drive(&mut e, 1.5, Input::EavesdroppersOverLimit(1_000_000));
+    let logs = format!("{out:?}");
+    assert!(
+        logs.contains("eavesdroppers rejected: 1000000 positions, more than the limit of 64"),
+        "{logs}"
+    );
+    assert!(requests(&out).is_empty());
+    assert_eq!(e.diagnostics().inputs_rejected, 1);
+}

@@ -132,7 +132,29 @@ fn mutations() -> impl Strategy<Value = Vec<Mutation>> {
 fn decode_as(name: &str, bytes: &[u8]) -> bool {
     match name.trim_end_matches(".cdr") {
         "point_stamped" => PointStamped::decode_cdr(bytes).is_ok(),
-        "pose_array" => PoseArray::decode_cdr(bytes).is_ok(),
+        "pose_array" => {
+            // The node's bounded input type agrees with the full one on every input.
+            let bounded = relay_planner::msgs::from_cdr_named::<
+                relay_planner::msgs::bounded::PoseArrayInput,
+            >(bytes, PoseArray::TYPE_NAME);
+            match (PoseArray::decode_cdr(bytes), bounded) {
+                (Ok(full), Ok(input)) => {
+                    assert_eq!(input.count, full.poses.len());
+                    let kept = full
+                        .poses
+                        .len()
+                        .min(relay_planner::msgs::bounded::KEPT_POSES);
+                    // Compared as printed: a NaN field equals itself there.
+                    assert_eq!(
+                        format!("{:?}", input.poses),
+                        format!("{:?}", &full.poses[..kept])
+                    );
+                    true
+                }
+                (Err(_), Err(_)) => false,
+                (full, input) => panic!("full {full:?}, bounded {input:?}"),
+            }
+        }
         "odometry" => Odometry::decode_cdr(bytes).is_ok(),
         "clock" => Clock::decode_cdr(bytes).is_ok(),
         "trigger_request" => TriggerRequest::decode_cdr(bytes).is_ok(),

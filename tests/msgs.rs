@@ -29,9 +29,9 @@ use relay_planner::msgs::std_msgs::{ColorRGBA, Header};
 use relay_planner::msgs::std_srvs::{TriggerRequest, TriggerResponse};
 use relay_planner::msgs::visualization_msgs::{Marker, MarkerArray, MeshFile, UVCoordinate};
 use relay_planner::msgs::{
-    dds_type_name, definition, from_cdr, full_definition, plan_message, registered_types,
-    slot_start, to_cdr, to_cdr_with, validate_message, Endianness, MsgError, PlanMeta, RelayPlan,
-    RosMessage, SlotSetpoint, ROS2MSG_SEPARATOR,
+    dds_type_name, definition, from_cdr, from_cdr_named, full_definition, plan_message,
+    registered_types, slot_start, to_cdr, to_cdr_with, validate_message, Endianness, MsgError,
+    PlanMeta, RelayPlan, RosMessage, SlotSetpoint, ROS2MSG_SEPARATOR,
 };
 
 // ---------------------------------------------------------------------------------------
@@ -1679,4 +1679,41 @@ fn quaternion_helpers() {
     assert_eq!(Covariance::default(), Covariance([0.0; 36]));
     let c = Covariance::diagonal([1.0, 2.0, 3.0, 4.0, 5.0, 6.0]);
     assert_eq!((c.0[0], c.0[7], c.0[35], c.0[1]), (1.0, 2.0, 6.0, 0.0));
+}
+
+/// The eavesdroppers' input type keeps at most 65 poses and counts them all: a PoseArray of
+/// a million poses (56 MB of CDR) is counted, not copied, and one within the limit decodes
+/// as the full type does.
+#[test]
+fn an_input_pose_array_keeps_a_bounded_number_of_poses_and_counts_all() {
+    use relay_planner::msgs::bounded::{PoseArrayInput, KEPT_POSES};
+    let pose = |i: usize| Pose {
+        position: Point {
+            x: i as f64,
+            y: -(i as f64),
+            z: 0.0,
+        },
+        orientation: Quaternion {
+            x: 0.0,
+            y: 0.0,
+            z: 0.0,
+            w: 1.0,
+        },
+    };
+    for n in [0, 1, 64, 65, 1_000_000] {
+        let full = PoseArray {
+            header: Header::new(Time::new(3, 4), "map"),
+            poses: (0..n).map(pose).collect(),
+        };
+        let bytes = to_cdr(&full).unwrap();
+        let input: PoseArrayInput = from_cdr_named(&bytes, PoseArray::TYPE_NAME).unwrap();
+        assert_eq!(input.count, n);
+        assert_eq!(input.header, full.header);
+        assert_eq!(input.poses, full.poses[..n.min(KEPT_POSES)].to_vec());
+        // Cut short, it is an error, as for the full type.
+        let cut = &bytes[..bytes.len() - 1];
+        if n > 0 {
+            assert!(from_cdr_named::<PoseArrayInput>(cut, PoseArray::TYPE_NAME).is_err());
+        }
+    }
 }

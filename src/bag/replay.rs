@@ -25,6 +25,7 @@ use super::reader::{open, Bag};
 use super::writer::{BagWriter, Qos, WriterOptions};
 use crate::engine::{self, Engine, EngineConfig, Input, Ledger, Level, Output};
 use crate::model::Scenario;
+use crate::msgs::bounded::PoseArrayInput;
 use crate::msgs::geometry_msgs::{PointStamped, PoseArray};
 use crate::msgs::nav_msgs::Odometry;
 use crate::msgs::rosgraph_msgs::Clock;
@@ -217,7 +218,18 @@ fn decode<M: RosMessage>(
     index: usize,
     m: &super::RawMessage,
 ) -> Result<M, BagError> {
-    M::decode_cdr(&m.data).map_err(|source| BagError::Decode {
+    decode_named(bag, topic, index, m, M::TYPE_NAME)
+}
+
+/// [`decode`] into any type that decodes the ROS type `type_name` (a bounded input type).
+fn decode_named<M: serde::de::DeserializeOwned>(
+    bag: &Bag,
+    topic: &str,
+    index: usize,
+    m: &super::RawMessage,
+    type_name: &'static str,
+) -> Result<M, BagError> {
+    crate::msgs::from_cdr_named(&m.data, type_name).map_err(|source| BagError::Decode {
         path: bag.path.clone(),
         topic: topic.to_string(),
         index,
@@ -283,13 +295,10 @@ fn events(
                 bag, t, i, m,
             )?
             .point))),
-            EAVESDROPPERS => Event::Input(Input::Eavesdroppers(
-                decode::<PoseArray>(bag, t, i, m)?
-                    .poses
-                    .iter()
-                    .map(|p| xy(&p.position))
-                    .collect(),
-            )),
+            EAVESDROPPERS => {
+                let p: PoseArrayInput = decode_named(bag, t, i, m, PoseArray::TYPE_NAME)?;
+                Event::Input(p.to_input())
+            }
             ODOMETRY => {
                 let o = decode::<Odometry>(bag, t, i, m)?;
                 Event::Input(Input::Odometry {

@@ -104,6 +104,9 @@ pub enum Input {
     Destination(Vector2<f64>),
     /// Eavesdropper positions, m (one or more).
     Eavesdroppers(Vec<Vector2<f64>>),
+    /// A message of this many eavesdropper positions, over [`MAX_EAVESDROPPERS`]: the door
+    /// did not keep them (a huge message is counted, not copied), the engine refuses it.
+    EavesdroppersOverLimit(usize),
     /// UAV odometry: position, m, and velocity, m/s.
     Odometry {
         position: Vector2<f64>,
@@ -445,6 +448,9 @@ impl Engine {
             Input::Source(p) => self.position_input(now_s, "source", vec![p], &mut out),
             Input::Destination(p) => self.position_input(now_s, "destination", vec![p], &mut out),
             Input::Eavesdroppers(ps) => self.position_input(now_s, "eavesdroppers", ps, &mut out),
+            Input::EavesdroppersOverLimit(n) => {
+                self.reject(now_s, "eavesdroppers", too_many_eavesdroppers(n), &mut out)
+            }
             Input::Odometry { position, velocity } => {
                 let max_speed = ODOMETRY_SPEED_FACTOR * self.wanted.v_max_mps;
                 if !(finite(&position) && finite(&velocity)) {
@@ -675,12 +681,7 @@ impl Engine {
         out: &mut Vec<Output>,
     ) {
         if ps.len() > MAX_EAVESDROPPERS {
-            let reason = format!(
-                "{} positions, more than the limit of {} eavesdroppers",
-                ps.len(),
-                MAX_EAVESDROPPERS
-            );
-            self.reject(now_s, what, reason, out);
+            self.reject(now_s, what, too_many_eavesdroppers(ps.len()), out);
             return;
         }
         if ps.is_empty() || ps.iter().any(|p| !finite(p) || p.amax() > MAX_COORDINATE_M) {
@@ -1235,6 +1236,10 @@ impl Engine {
             receive_fraction: *p.receive_fraction.get(i)?,
         })
     }
+}
+
+fn too_many_eavesdroppers(n: usize) -> String {
+    format!("{n} positions, more than the limit of {MAX_EAVESDROPPERS} eavesdroppers")
 }
 
 fn finite(v: &Vector2<f64>) -> bool {

@@ -25,6 +25,7 @@ macro_rules! ros_message {
     };
 }
 
+pub mod bounded;
 pub mod builtin_interfaces;
 mod cdr;
 mod convert;

@@ -43,8 +43,9 @@ use tokio::sync::mpsc;
 
 use crate::engine::{self, Engine, EngineConfig, Input, Level, Output, SolveRequest};
 use crate::model::Scenario;
+use crate::msgs::bounded::PoseArrayInput;
 use crate::msgs::diagnostic_msgs::DiagnosticArray;
-use crate::msgs::geometry_msgs::{PointStamped, PoseArray};
+use crate::msgs::geometry_msgs::PointStamped;
 use crate::msgs::nav_msgs::{Odometry, Path};
 use crate::msgs::rosgraph_msgs::Clock;
 use crate::msgs::std_srvs::{TriggerRequest, TriggerResponse};
@@ -406,7 +407,7 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
         .create_subscription::<PointStamped>(&t_dst, None)
         .map_err(setup("subscription relay/destination"))?;
     let sub_eve = node
-        .create_subscription::<PoseArray>(&t_eve, None)
+        .create_subscription::<PoseArrayInput>(&t_eve, None)
         .map_err(setup("subscription relay/eavesdroppers"))?;
     let sub_odo = node
         .create_subscription::<Odometry>(&t_odo, None)
@@ -567,7 +568,7 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
                 Err(e) => { log(&node, Level::Warn, &format!("{}: {e:?}", names::DESTINATION)); continue }
             },
             Some(m) = eve_stream.next() => match m {
-                Ok((p, _)) => Input::Eavesdroppers(p.poses.iter().map(|q| Vector2::new(q.position.x, q.position.y)).collect()),
+                Ok((p, _)) => p.to_input(),
                 Err(e) => { log(&node, Level::Warn, &format!("{}: {e:?}", names::EAVESDROPPERS)); continue }
             },
             Some(m) = odo_stream.next() => match m {
