@@ -82,17 +82,14 @@ pub struct FileInfo {
 pub fn read(dir: &Path) -> Result<BagInfo, BagError> {
     let path = dir.join("metadata.yaml");
     let limit = crate::model::limits::MAX_TEXT_FILE_BYTES;
-    let bytes = std::fs::metadata(&path)
-        .map_err(super::error::io(&path))?
-        .len();
-    if bytes > limit {
-        return Err(BagError::OverLimit {
+    let text = crate::text_file::read_text(&path, limit).map_err(|e| match e {
+        crate::text_file::ReadError::Io(e) => super::error::io(&path)(e),
+        crate::text_file::ReadError::TooLarge { bytes } => BagError::OverLimit {
             path: path.clone(),
             what: format!("metadata.yaml of {bytes} bytes"),
             limit: format!("{limit} bytes"),
-        });
-    }
-    let text = std::fs::read_to_string(&path).map_err(super::error::io(&path))?;
+        },
+    })?;
     let file: MetadataFile = serde_yaml_ng::from_str(&text).map_err(|e| BagError::Metadata {
         path: path.clone(),
         reason: e.to_string(),
