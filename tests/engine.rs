@@ -1088,8 +1088,13 @@ fn a_state_of_another_node_mission_or_format_or_one_that_breaks_a_limit_is_refus
     let newer = state.to_json().replace("\"version\":1", "\"version\":2");
     assert_eq!(
         MissionState::from_json(&newer).unwrap_err(),
-        StateError::Version { found: 2 }
+        StateError::Version { found: "2".into() }
     );
+    let text = state
+        .to_json()
+        .replace("\"version\":1", "\"version\":\"1\"");
+    let err = MissionState::from_json(&text).unwrap_err();
+    assert!(err.to_string().contains("state version \"1\""), "{err}");
     // A plan that jumps 5 km in a slot breaks the speed limit: never flown.
     let mut jump = state.clone();
     jump.plan.plan.position_m[20].x += 5000.0;
@@ -1107,6 +1112,31 @@ fn a_state_of_another_node_mission_or_format_or_one_that_breaks_a_limit_is_refus
         .contains("ledger"));
     let err = resume(state.clone(), -5.0).unwrap_err();
     assert!(err.to_string().contains("another clock"), "{err}");
+    // Each field that could make the resumed mission misbehave, out of its range.
+    let cases: Vec<(&str, fn(&mut MissionState))> = vec![
+        ("another clock", |s| s.mission_start_s = -1e300),
+        ("was sent, but now is slot", |s| s.last_setpoint_slot = 30),
+        ("marked complete", |s| s.complete = true),
+        ("final velocity", |s| {
+            s.final_velocity_mps = Some(Vector2::new(1e6, 1e6))
+        }),
+        ("plan id", |s| {
+            s.plan.plan_id = u32::MAX;
+            s.next_plan_id = u32::MAX;
+        }),
+        ("plan id", |s| s.plan.plan_id = s.next_plan_id),
+        ("ledger", |s| s.flown.flown_s = 1e300),
+        ("ledger", |s| s.flown.slots = u32::MAX),
+        ("plans published", |s| s.plans_published = u32::MAX),
+        ("relay buffer", |s| s.plan.plan.initial_buffer_bits = 1e300),
+        ("its own scenario", |s| s.plan.scenario.horizon_s = 120.0),
+    ];
+    for (why, spoil) in cases {
+        let mut bad = state.clone();
+        spoil(&mut bad);
+        let err = resume(bad, 11.0).unwrap_err();
+        assert!(err.to_string().contains(why), "{why}: {err}");
+    }
     // Past its end: complete, nothing more flown.
     let (mut e, _) = Engine::resume(&short(), state, node, 100.0).unwrap();
     let out = drive(&mut e, 100.0, Input::Tick);

@@ -438,7 +438,11 @@ impl Engine {
     pub fn slot_at(&self, now_s: f64) -> Option<u32> {
         let start = self.mission_start_s?;
         let dt = self.wanted.slot_s;
-        Some(((now_s - start) / dt).floor().max(0.0) as u32 + 1)
+        // Saturating: a clock far past the start gives the last representable slot.
+        let slots = ((now_s - start) / dt)
+            .floor()
+            .clamp(0.0, f64::from(u32::MAX - 1));
+        Some(slots as u32 + 1)
     }
 
     /// Handles one input at mission-clock time `now_s`.

@@ -25,7 +25,7 @@ pub enum StateError {
     #[error("not a relay_planner mission state ({0})")]
     NotAState(String),
     #[error("state version {found}; this build reads version {VERSION}")]
-    Version { found: u32 },
+    Version { found: String },
     #[error("written by node {written_by}, not by this node ({this_node})")]
     OtherNode {
         written_by: String,
@@ -98,10 +98,10 @@ impl MissionState {
                 "no \"format\": \"{FORMAT}\""
             )));
         }
-        let found = value.get("version").and_then(|v| v.as_u64()).unwrap_or(0);
-        if found != u64::from(VERSION) {
+        let version = value.get("version");
+        if version.and_then(|v| v.as_u64()) != Some(u64::from(VERSION)) {
             return Err(StateError::Version {
-                found: u32::try_from(found).unwrap_or(u32::MAX),
+                found: version.map_or("missing".into(), |v| v.to_string()),
             });
         }
         serde_json::from_value(value).map_err(|e| StateError::NotAState(e.to_string()))
@@ -177,6 +177,15 @@ impl Engine {
         crate::params::validate_scenario(s).map_err(|e| bad(format!("its scenario: {e}")))?;
         let p = &state.plan;
         let mission_slots = s.slots() as u32;
+        if p.scenario.slot_s != s.slot_s || p.scenario.slots() != p.plan.slots() {
+            return Err(bad(format!(
+                "its plan has {} slots, its own scenario {} slots of {} s (the mission's are {} s)",
+                p.plan.slots(),
+                p.scenario.slots(),
+                p.scenario.slot_s,
+                s.slot_s
+            )));
+        }
         let last_slot = (p.first_slot as usize + p.plan.slots()).saturating_sub(1);
         if p.first_slot == 0 || last_slot != mission_slots as usize {
             return Err(bad(format!(
@@ -211,13 +220,66 @@ impl Engine {
             f.source_j,
             f.relay_j,
         ];
-        if figures.iter().any(|x| !x.is_finite() || *x < 0.0) {
-            return Err(bad(format!("its ledger {f:?}")));
-        }
-        if !(state.mission_start_s.is_finite() && state.mission_start_s <= now_s) {
+        let flown_most_s = f64::from(state.last_setpoint_slot) * s.slot_s * (1.0 + 1e-9);
+        if figures.iter().any(|x| !x.is_finite() || *x < 0.0)
+            || f.slots > state.last_setpoint_slot
+            || f.flown_s > flown_most_s
+        {
             return Err(bad(format!(
-                "its mission starts at {} s, not before now ({now_s} s): another clock?",
-                state.mission_start_s
+                "its ledger {f:?} after {} slots",
+                state.last_setpoint_slot
+            )));
+        }
+        // Bits the relay holds at the plan's start: at most what 64 bit/s/Hz (far above any
+        // link here) could have brought in over the slots before it.
+        let buffer_most = s.bandwidth_hz * f64::from(p.first_slot - 1) * s.slot_s * 64.0;
+        let buffer = p.plan.initial_buffer_bits;
+        if !(0.0..=buffer_most).contains(&buffer) {
+            return Err(bad(format!(
+                "its relay buffer of {buffer} bits at slot {} (at most {buffer_most} bits)",
+                p.first_slot
+            )));
+        }
+        if let Some(v) = state.final_velocity_mps {
+            if !(v.x.is_finite() && v.y.is_finite() && v.norm() <= s.v_max_mps * (1.0 + 1e-9)) {
+                return Err(bad(format!(
+                    "its final velocity ({}, {}) m/s, over v_max_mps {}",
+                    v.x, v.y, s.v_max_mps
+                )));
+            }
+        }
+        if p.plan_id == 0 || state.next_plan_id <= p.plan_id || state.next_plan_id == u32::MAX {
+            return Err(bad(format!(
+                "plan id {} with the next plan id {}",
+                p.plan_id, state.next_plan_id
+            )));
+        }
+        if state.plans_published > state.next_plan_id {
+            return Err(bad(format!(
+                "{} plans published, more than the {} plan ids given",
+                state.plans_published, state.next_plan_id
+            )));
+        }
+        let start = state.mission_start_s;
+        if !(0.0..=crate::model::limits::MAX_TIME_S).contains(&start) || start > now_s {
+            return Err(bad(format!(
+                "its mission starts at {start} s, not between 0 and now ({now_s} s): another \
+                 clock?"
+            )));
+        }
+        // Slots on the saved mission's clock: what was sent cannot be ahead of now, and a
+        // mission marked complete must be over.
+        let since = ((now_s - start) / s.slot_s).floor();
+        let now_slot = since.min(f64::from(u32::MAX - 1)) as u32 + 1;
+        if state.last_setpoint_slot > now_slot {
+            return Err(bad(format!(
+                "slot {} was sent, but now is slot {now_slot}: another clock?",
+                state.last_setpoint_slot
+            )));
+        }
+        if state.complete && now_slot <= mission_slots {
+            return Err(bad(format!(
+                "marked complete, but now is slot {now_slot} of {mission_slots}"
             )));
         }
 
@@ -256,12 +318,11 @@ impl Engine {
         engine.diag.plans_published = state.plans_published;
         engine.diag.solver_status = "resumed".into();
         engine.final_velocity = state.final_velocity_mps;
-        engine.next_plan_id = state.next_plan_id.max(p.plan_id + 1);
+        engine.next_plan_id = state.next_plan_id;
         engine.complete = state.complete;
         engine.diag.mission_complete = state.complete;
 
         // The slots that began while no node ran, up to the one before the current.
-        let now_slot = engine.slot_at(now_s).unwrap_or(1);
         let missed_to = now_slot.saturating_sub(1).min(mission_slots);
         let missed_from = engine.last_setpoint_slot + 1;
         for slot in missed_from..=missed_to {
@@ -282,10 +343,14 @@ impl Engine {
         }
         out.push(Output::Log(
             Level::Info,
-            format!(
-                "resumed the saved mission at slot {now_slot} of {mission_slots} with plan {}",
-                p.plan_id
-            ),
+            if now_slot > mission_slots {
+                format!("resumed the saved mission after its end (slot {mission_slots}): complete")
+            } else {
+                format!(
+                    "resumed the saved mission at slot {now_slot} of {mission_slots} with plan {}",
+                    p.plan_id
+                )
+            },
         ));
         if let Some(cur) = engine.current.clone() {
             out.push(Output::Plan {
