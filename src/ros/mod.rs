@@ -237,12 +237,21 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
     } = startup_from_args(&ros, &node_name)?;
     // The saved mission is read before the node joins the graph: a refused file stops it
     // before anything is announced.
-    let state_path = (!state_file.is_empty()).then(|| std::path::PathBuf::from(&state_file));
+    let state_error = |path: &std::path::Path| {
+        let path = path.to_path_buf();
+        move |reason| NodeError::StateFile { path, reason }
+    };
+    let state_path = match state_file.as_str() {
+        "" => None,
+        value => Some(state_file::resolve(value).map_err(state_error(value.as_ref()))?),
+    };
+    // Held until the node ends.
+    let _state_lock = match &state_path {
+        Some(path) => Some(state_file::lock(path).map_err(state_error(path))?),
+        None => None,
+    };
     let saved = match &state_path {
-        Some(path) => state_file::load(path).map_err(|reason| NodeError::StateFile {
-            path: path.clone(),
-            reason,
-        })?,
+        Some(path) => state_file::load(path).map_err(state_error(path))?,
         None => None,
     };
     let domain_id = ros_args::domain_id_from_env(std::env::var("ROS_DOMAIN_ID").ok().as_deref())?;
@@ -442,6 +451,13 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
         log(&node, Level::Warn, &msg);
     }
     let mut shutdown = Box::pin(shutdown_signal());
+    if use_sim_time {
+        log(
+            &node,
+            Level::Info,
+            "use_sim_time: waiting for the first /clock message",
+        );
+    }
     let mut clock_stream = sub_clock.as_ref().map(|s| Box::pin(s.async_stream()));
     let mut sim_now: Option<f64> = None;
     let wall_now = || node.time_now_not_simulated().to_nanos() as f64 * 1e-9;

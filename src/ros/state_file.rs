@@ -8,14 +8,60 @@ use crate::engine::Engine;
 use crate::model::limits::MAX_TEXT_FILE_BYTES;
 use crate::text_file::{read_text, ReadError};
 
+/// The file a `state_file` value names: a name ending in `/` is a folder, and a symbolic link
+/// is followed (the state is renamed into place beside its target, not over the link).
+pub fn resolve(value: &str) -> Result<PathBuf, String> {
+    if value.ends_with('/') {
+        return Err("names a folder (it ends with '/'), not a file".into());
+    }
+    let path = PathBuf::from(value);
+    match std::fs::read_link(&path) {
+        Ok(_) => std::fs::canonicalize(&path)
+            .map_err(|e| format!("is a symbolic link to nothing usable ({e})")),
+        Err(_) => Ok(path),
+    }
+}
+
+/// Holds `PATH.lock` locked while the node runs, so that a second node given the same state
+/// file is refused instead of both overwriting it (the lock goes with the process, even on
+/// SIGKILL).
+pub fn lock(path: &Path) -> Result<std::fs::File, String> {
+    let mut name = path.as_os_str().to_owned();
+    name.push(".lock");
+    let lock_path = PathBuf::from(name);
+    let file = std::fs::OpenOptions::new()
+        .create(true)
+        .truncate(false)
+        .write(true)
+        .open(&lock_path)
+        .map_err(|e| format!("cannot be locked ({}: {e})", lock_path.display()))?;
+    match file.try_lock() {
+        Ok(()) => Ok(file),
+        Err(std::fs::TryLockError::WouldBlock) => Err(format!(
+            "in use by another running node ({} is locked)",
+            lock_path.display()
+        )),
+        Err(std::fs::TryLockError::Error(e)) => {
+            Err(format!("cannot be locked ({}: {e})", lock_path.display()))
+        }
+    }
+}
+
 /// The saved mission in `path`, `None` if there is no file yet (a new mission). Refused
 /// (with the reason): an unreadable file, one over [`MAX_TEXT_FILE_BYTES`], one that is
 /// not a mission state of this version, and a folder in which no state can be written.
 pub fn load(path: &Path) -> Result<Option<MissionState>, String> {
     if !path.exists() {
+        if path.symlink_metadata().is_ok() {
+            return Err("is a symbolic link to nothing: give the file itself".into());
+        }
         return crate::output::check_writable_file(path)
             .map(|()| None)
             .map_err(|e| format!("cannot be written: {e}"));
+    }
+    // Only a regular file: a FIFO would block the start until someone writes to it.
+    if !path.metadata().is_ok_and(|m| m.is_file()) {
+        return Err("is not a regular file".into());
     }
     let text = read_text(path, MAX_TEXT_FILE_BYTES).map_err(|e| match e {
         ReadError::Io(e) => format!("cannot be read: {e}"),

@@ -157,7 +157,8 @@ def test_a_fleet_is_one_namespace_per_uav(ros):
 def test_a_killed_node_resumes_its_mission_from_the_state_file(ros, tmp_path):
     """With state_file, a node killed without a chance to clean up (SIGKILL) and started
     again flies the same mission on from the current slot, with the saved plan, instead of a
-    new mission from slot 1; a file that is not a mission state stops it with the reason."""
+    new mission from slot 1; a second node on the same file, or a file that is not a mission
+    state, is stopped with the reason."""
     state = tmp_path / "mission.json"
     args = ["-r", "__ns:=/resume", "-p", f"state_file:={state}"]
     setpoints, plans = [], []
@@ -189,6 +190,13 @@ def test_a_killed_node_resumes_its_mission_from_the_state_file(ros, tmp_path):
         assert int(resumed.group(2)) == saved["plan"]["plan_id"], log
         assert min(sp.slot for sp in setpoints) >= killed_in + 2, [sp.slot for sp in setpoints]
         assert (plans[0].mission_start.sec, plans[0].mission_start.nanosec) == (start.sec, start.nanosec)
+        # A second node given the same file while this one runs is refused.
+        twin = Node_(horizon=60.0, extra=args)
+        try:
+            assert twin.proc.wait(timeout=20) != 0, twin.text()
+            assert "in use by another running node" in twin.text(), twin.text()
+        finally:
+            twin.stop()
     finally:
         second.stop()
     state.write_text("not a state")
