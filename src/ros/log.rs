@@ -41,7 +41,13 @@ impl Logger {
                 Level::Warn => "WARN",
                 Level::Error => "ERROR",
             };
-            eprintln!("[{tag}] [{secs}.{sub:09}] [{}]: {msg}", self.name);
+            // A closed stderr (`... 2>&1 | head -1`) must not stop the node: the line is lost.
+            use std::io::Write;
+            let _ = writeln!(
+                std::io::stderr(),
+                "[{tag}] [{secs}.{sub:09}] [{}]: {msg}",
+                self.name
+            );
         }
         if self.rosout {
             let lvl = match level {
