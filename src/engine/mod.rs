@@ -436,13 +436,11 @@ impl Engine {
 
     /// Current mission slot (1-based) at `now_s`, if the mission has started.
     pub fn slot_at(&self, now_s: f64) -> Option<u32> {
-        let start = self.mission_start_s?;
-        let dt = self.wanted.slot_s;
-        // Saturating: a clock far past the start gives the last representable slot.
-        let slots = ((now_s - start) / dt)
-            .floor()
-            .clamp(0.0, f64::from(u32::MAX - 1));
-        Some(slots as u32 + 1)
+        Some(slot_number(
+            self.mission_start_s?,
+            now_s,
+            self.wanted.slot_s,
+        ))
     }
 
     /// Handles one input at mission-clock time `now_s`.
@@ -1240,6 +1238,16 @@ impl Engine {
             receive_fraction: *p.receive_fraction.get(i)?,
         })
     }
+}
+
+/// Mission slot (1-based) at `now_s` of a mission whose slot 1 starts at `start_s`: slot 1
+/// before the start, and saturating, so a clock far past the start gives the last
+/// representable slot.
+fn slot_number(start_s: f64, now_s: f64, slot_s: f64) -> u32 {
+    let slots = ((now_s - start_s) / slot_s)
+        .floor()
+        .clamp(0.0, f64::from(u32::MAX - 1));
+    slots as u32 + 1
 }
 
 fn too_many_eavesdroppers(n: usize) -> String {

@@ -142,9 +142,9 @@ impl Engine {
     /// The engine of a saved mission, resumed at `now_s` by node `node` started with the
     /// parameters `launch`, and what to publish at once (the plan in force again, logs).
     ///
-    /// Refused: a state of another node, or of a mission with other `slot_s` or
-    /// `horizon_s`; a scenario or plan that breaks a limit; a mission that starts after
-    /// `now_s`. Otherwise the saved live parameters and positions win over `launch` (those
+    /// Refused ([`check`]): a state of another node, or of a mission with other `slot_s` or
+    /// `horizon_s`; a scenario, plan, ledger or plan id out of its range; a clock that does
+    /// not fit the saved one. Otherwise the saved live parameters and positions win over `launch` (those
     /// that differ are logged). The slots that passed while no node ran are counted as
     /// flown under the plan in force (its plan was published whole, and the budgets must hold
     /// whatever the transmitters did), and a replan from the current slot is wanted.
@@ -154,135 +154,10 @@ impl Engine {
         node: &str,
         now_s: f64,
     ) -> Result<(Engine, Vec<Output>), StateError> {
-        if state.node != node {
-            return Err(StateError::OtherNode {
-                written_by: state.node,
-                this_node: node.into(),
-            });
-        }
+        let now_slot = check(launch, &state, node, now_s)?;
         let s = &state.scenario;
-        for (name, saved, here) in [
-            ("slot_s", s.slot_s, launch.slot_s),
-            ("horizon_s", s.horizon_s, launch.horizon_s),
-        ] {
-            if saved != here {
-                return Err(StateError::OtherMission {
-                    name,
-                    saved: saved.to_string(),
-                    here: here.to_string(),
-                });
-            }
-        }
-        let bad = |what: String| StateError::Inconsistent(what);
-        crate::params::validate_scenario(s).map_err(|e| bad(format!("its scenario: {e}")))?;
         let p = &state.plan;
         let mission_slots = s.slots() as u32;
-        if p.scenario.slot_s != s.slot_s || p.scenario.slots() != p.plan.slots() {
-            return Err(bad(format!(
-                "its plan has {} slots, its own scenario {} slots of {} s (the mission's are {} s)",
-                p.plan.slots(),
-                p.scenario.slots(),
-                p.scenario.slot_s,
-                s.slot_s
-            )));
-        }
-        let last_slot = (p.first_slot as usize + p.plan.slots()).saturating_sub(1);
-        if p.first_slot == 0 || last_slot != mission_slots as usize {
-            return Err(bad(format!(
-                "its plan covers slots {}..{last_slot}, the mission 1..{mission_slots}",
-                p.first_slot
-            )));
-        }
-        if state.last_setpoint_slot > mission_slots || state.last_setpoint_slot + 1 < p.first_slot {
-            return Err(bad(format!(
-                "last slot sent {} with a plan from slot {}",
-                state.last_setpoint_slot, p.first_slot
-            )));
-        }
-        // The start-up plan ends as it starts (v[N] = v[0]); a replan at the velocity it was
-        // made for, which was checked then: its limits are checked here.
-        let final_velocity = (p.first_slot > 1).then(|| p.plan.velocity_mps.last().copied());
-        let mut violations: Vec<String> =
-            validate_with(&p.scenario, &p.plan, final_velocity.flatten())
-                .iter()
-                .chain(&super::fallback::limit_breaches(s, &p.plan))
-                .map(|v| v.to_string())
-                .collect();
-        violations.truncate(3);
-        if !violations.is_empty() {
-            return Err(bad(format!("its plan breaks {}", violations.join("; "))));
-        }
-        let f = &state.flown;
-        let figures = [
-            f.flown_s,
-            f.secrecy_bits,
-            f.propulsion_j,
-            f.source_j,
-            f.relay_j,
-        ];
-        let flown_most_s = f64::from(state.last_setpoint_slot) * s.slot_s * (1.0 + 1e-9);
-        if figures.iter().any(|x| !x.is_finite() || *x < 0.0)
-            || f.slots > state.last_setpoint_slot
-            || f.flown_s > flown_most_s
-        {
-            return Err(bad(format!(
-                "its ledger {f:?} after {} slots",
-                state.last_setpoint_slot
-            )));
-        }
-        // Bits the relay holds at the plan's start: at most what 64 bit/s/Hz (far above any
-        // link here) could have brought in over the slots before it.
-        let buffer_most = s.bandwidth_hz * f64::from(p.first_slot - 1) * s.slot_s * 64.0;
-        let buffer = p.plan.initial_buffer_bits;
-        if !(0.0..=buffer_most).contains(&buffer) {
-            return Err(bad(format!(
-                "its relay buffer of {buffer} bits at slot {} (at most {buffer_most} bits)",
-                p.first_slot
-            )));
-        }
-        if let Some(v) = state.final_velocity_mps {
-            if !(v.x.is_finite() && v.y.is_finite() && v.norm() <= s.v_max_mps * (1.0 + 1e-9)) {
-                return Err(bad(format!(
-                    "its final velocity ({}, {}) m/s, over v_max_mps {}",
-                    v.x, v.y, s.v_max_mps
-                )));
-            }
-        }
-        if p.plan_id == 0 || state.next_plan_id <= p.plan_id || state.next_plan_id == u32::MAX {
-            return Err(bad(format!(
-                "plan id {} with the next plan id {}",
-                p.plan_id, state.next_plan_id
-            )));
-        }
-        if state.plans_published > state.next_plan_id {
-            return Err(bad(format!(
-                "{} plans published, more than the {} plan ids given",
-                state.plans_published, state.next_plan_id
-            )));
-        }
-        let start = state.mission_start_s;
-        if !(0.0..=crate::model::limits::MAX_TIME_S).contains(&start) || start > now_s {
-            return Err(bad(format!(
-                "its mission starts at {start} s, not between 0 and now ({now_s} s): another \
-                 clock?"
-            )));
-        }
-        // Slots on the saved mission's clock: what was sent cannot be ahead of now, and a
-        // mission marked complete must be over.
-        let since = ((now_s - start) / s.slot_s).floor();
-        let now_slot = since.min(f64::from(u32::MAX - 1)) as u32 + 1;
-        if state.last_setpoint_slot > now_slot {
-            return Err(bad(format!(
-                "slot {} was sent, but now is slot {now_slot}: another clock?",
-                state.last_setpoint_slot
-            )));
-        }
-        if state.complete && now_slot <= mission_slots {
-            return Err(bad(format!(
-                "marked complete, but now is slot {now_slot} of {mission_slots}"
-            )));
-        }
-
         let mut out = Vec::new();
         let differ: Vec<&str> = crate::params::parameters(launch)
             .into_iter()
@@ -365,4 +240,141 @@ impl Engine {
         out.push(Output::Diagnostics(engine.diagnostics()));
         Ok((engine, out))
     }
+}
+
+/// Why `state` cannot be resumed at `now_s` by `node` started with `launch` (see
+/// [`Engine::resume`]), or the mission slot now.
+fn check(
+    launch: &Scenario,
+    state: &MissionState,
+    node: &str,
+    now_s: f64,
+) -> Result<u32, StateError> {
+    if state.node != node {
+        return Err(StateError::OtherNode {
+            written_by: state.node.clone(),
+            this_node: node.into(),
+        });
+    }
+    let s = &state.scenario;
+    for (name, saved, here) in [
+        ("slot_s", s.slot_s, launch.slot_s),
+        ("horizon_s", s.horizon_s, launch.horizon_s),
+    ] {
+        if saved != here {
+            return Err(StateError::OtherMission {
+                name,
+                saved: saved.to_string(),
+                here: here.to_string(),
+            });
+        }
+    }
+    let bad = |what: String| StateError::Inconsistent(what);
+    crate::params::validate_scenario(s).map_err(|e| bad(format!("its scenario: {e}")))?;
+    let p = &state.plan;
+    let mission_slots = s.slots() as u32;
+    if p.scenario.slot_s != s.slot_s || p.scenario.slots() != p.plan.slots() {
+        return Err(bad(format!(
+            "its plan has {} slots, its own scenario {} slots of {} s (the mission's are {} s)",
+            p.plan.slots(),
+            p.scenario.slots(),
+            p.scenario.slot_s,
+            s.slot_s
+        )));
+    }
+    let last_slot = (p.first_slot as usize + p.plan.slots()).saturating_sub(1);
+    if p.first_slot == 0 || last_slot != mission_slots as usize {
+        return Err(bad(format!(
+            "its plan covers slots {}..{last_slot}, the mission 1..{mission_slots}",
+            p.first_slot
+        )));
+    }
+    if state.last_setpoint_slot > mission_slots || state.last_setpoint_slot + 1 < p.first_slot {
+        return Err(bad(format!(
+            "last slot sent {} with a plan from slot {}",
+            state.last_setpoint_slot, p.first_slot
+        )));
+    }
+    // The start-up plan ends as it starts (v[N] = v[0]); a replan at the velocity it was
+    // made for, which was checked then: its limits are checked here.
+    let final_velocity = (p.first_slot > 1).then(|| p.plan.velocity_mps.last().copied());
+    let mut violations: Vec<String> = validate_with(&p.scenario, &p.plan, final_velocity.flatten())
+        .iter()
+        .chain(&super::fallback::limit_breaches(s, &p.plan))
+        .map(|v| v.to_string())
+        .collect();
+    violations.truncate(3);
+    if !violations.is_empty() {
+        return Err(bad(format!("its plan breaks {}", violations.join("; "))));
+    }
+    let f = &state.flown;
+    let figures = [
+        f.flown_s,
+        f.secrecy_bits,
+        f.propulsion_j,
+        f.source_j,
+        f.relay_j,
+    ];
+    let flown_most_s = f64::from(state.last_setpoint_slot) * s.slot_s * (1.0 + 1e-9);
+    if figures.iter().any(|x| !x.is_finite() || *x < 0.0)
+        || f.slots > state.last_setpoint_slot
+        || f.flown_s > flown_most_s
+    {
+        return Err(bad(format!(
+            "its ledger {f:?} after {} slots",
+            state.last_setpoint_slot
+        )));
+    }
+    // Bits the relay holds at the plan's start: at most what 64 bit/s/Hz (far above any
+    // link here) could have brought in over the slots before it.
+    let buffer_most = s.bandwidth_hz * f64::from(p.first_slot - 1) * s.slot_s * 64.0;
+    let buffer = p.plan.initial_buffer_bits;
+    if !(0.0..=buffer_most).contains(&buffer) {
+        return Err(bad(format!(
+            "its relay buffer of {buffer} bits at slot {} (at most {buffer_most} bits)",
+            p.first_slot
+        )));
+    }
+    if let Some(v) = state.final_velocity_mps {
+        if !(v.x.is_finite() && v.y.is_finite() && v.norm() <= s.v_max_mps * (1.0 + 1e-9)) {
+            return Err(bad(format!(
+                "its final velocity ({}, {}) m/s, over v_max_mps {}",
+                v.x, v.y, s.v_max_mps
+            )));
+        }
+    }
+    if p.plan_id == 0 || state.next_plan_id <= p.plan_id || state.next_plan_id == u32::MAX {
+        return Err(bad(format!(
+            "plan id {} with the next plan id {}",
+            p.plan_id, state.next_plan_id
+        )));
+    }
+    if state.plans_published > state.next_plan_id {
+        return Err(bad(format!(
+            "{} plans published, more than the {} plan ids given",
+            state.plans_published, state.next_plan_id
+        )));
+    }
+    let start = state.mission_start_s;
+    if !(0.0..=crate::model::limits::MAX_TIME_S).contains(&start) || start > now_s {
+        return Err(bad(format!(
+            "its mission starts at {start} s, not between 0 and now ({now_s} s): another \
+             clock?"
+        )));
+    }
+    // Slots on the saved mission's clock: what was sent cannot be ahead of now, and a
+    // mission marked complete must be over.
+    let now_slot = super::slot_number(start, now_s, s.slot_s);
+    if state.last_setpoint_slot > now_slot {
+        return Err(bad(format!(
+            "slot {} was sent, but now is slot {now_slot}: another clock?",
+            state.last_setpoint_slot
+        )));
+    }
+    if state.complete && now_slot <= mission_slots {
+        return Err(bad(format!(
+            "marked complete, but now is slot {now_slot} of {mission_slots}"
+        )));
+    }
+    Ok(now_slot)
 }

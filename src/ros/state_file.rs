@@ -51,10 +51,8 @@ pub fn lock(path: &Path) -> Result<std::fs::File, String> {
 /// (with the reason): an unreadable file, one over [`MAX_TEXT_FILE_BYTES`], one that is
 /// not a mission state of this version, and a folder in which no state can be written.
 pub fn load(path: &Path) -> Result<Option<MissionState>, String> {
+    // `path` is resolved ([`resolve`]): no link to nothing reaches here.
     if !path.exists() {
-        if path.symlink_metadata().is_ok() {
-            return Err("is a symbolic link to nothing: give the file itself".into());
-        }
         return crate::output::check_writable_file(path)
             .map(|()| None)
             .map_err(|e| format!("cannot be written: {e}"));
@@ -105,15 +103,14 @@ impl Saver {
         }
         let state = engine.mission_state(&self.node)?;
         let json = state.to_json();
+        // A failed write is tried again at the next change (slot), not at every event.
+        self.saved = Some(key);
         match crate::output::write_set(&[(self.path.clone(), json.as_bytes())]) {
             Ok(()) => {
-                self.saved = Some(key);
                 self.failing = false;
                 None
             }
             Err((path, e)) => {
-                // Tried again at the next change (slot), not at every event.
-                self.saved = Some(key);
                 let first = !self.failing;
                 self.failing = true;
                 first.then(|| {
