@@ -9,7 +9,7 @@ use crate::conic::{Solver, SolverSettings};
 use crate::model::{evaluate, validate::validate_with};
 
 /// Power SCA steps per outer iteration (the tail of plain Algorithm 1 is power-bound).
-const POWER_STEPS: usize = 2;
+pub const POWER_STEPS: usize = 2;
 
 /// What to optimise.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -38,6 +38,8 @@ pub struct RunOptions {
     pub tolerance: f64,
     /// Gap tolerance of the first conic solves.
     pub gap_start: f64,
+    /// Power SCA steps (P1.2.2) per outer iteration, at most.
+    pub power_steps: usize,
     /// Name of the run in progress reports.
     pub name: String,
 }
@@ -187,7 +189,7 @@ fn schedule_and_power(
     ctx: &Context,
     sol: &mut Solvers,
     cur: &Iterate,
-    blocks: Blocks,
+    (blocks, power_steps): (Blocks, usize),
     obs: &dyn Observer,
 ) -> Result<Iterate, PlanError> {
     let s = ctx.scenario;
@@ -214,7 +216,7 @@ fn schedule_and_power(
         let mut inp = power::PowerInput::at(ctx, cur);
         inp.lambda = &lambda;
         let mut last = f64::NEG_INFINITY;
-        for _ in 0..POWER_STEPS {
+        for _ in 0..power_steps {
             let (ps, pr, obj) = observed(obs, Subproblem::Power, &mut sol.power, |sv| {
                 power::step(sv, ctx, &inp)
             })
@@ -342,7 +344,7 @@ pub fn run(
                 schedule: try_schedule,
                 ..blocks
             };
-            let cand = schedule_and_power(ctx, &mut sol, &cur, first, obs)?;
+            let cand = schedule_and_power(ctx, &mut sol, &cur, (first, opts.power_steps), obs)?;
             let new_schedule = cand.lambda != cur.lambda;
             let improved = accept_best(ctx, &mut cur, &mut see, vec![cand], obs);
             if try_schedule {
@@ -359,7 +361,8 @@ pub fn run(
                     schedule: false,
                     ..blocks
                 };
-                let cand = schedule_and_power(ctx, &mut sol, &cur, only_power, obs)?;
+                let cand =
+                    schedule_and_power(ctx, &mut sol, &cur, (only_power, opts.power_steps), obs)?;
                 accept_best(ctx, &mut cur, &mut see, vec![cand], obs);
             }
         }

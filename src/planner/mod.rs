@@ -239,6 +239,20 @@ fn best_of(results: Vec<(String, Result<Finished, PlanError>)>) -> Result<Finish
 const COARSE_TOLERANCE_FACTOR: f64 = 10.0;
 /// Gap tolerance of the fine grid's first solves after a coarse start.
 const FINE_GAP_START: f64 = 1e-6;
+/// Power steps per outer iteration on the fine grid after a coarse start. Its joint step
+/// moves the powers too, exactly in the D link, so a second power step gained nothing
+/// measurable (SEE equal to 4 digits at T = 100, 300, 450 s) and cost 12-20 % of the time.
+const FINE_POWER_STEPS: usize = 1;
+
+/// How the fine run of a multilevel chain proceeds: it starts near an optimum, so its
+/// solves start tighter and one power step per outer iteration suffices.
+fn fine_options(base: &algorithm::RunOptions) -> algorithm::RunOptions {
+    algorithm::RunOptions {
+        gap_start: FINE_GAP_START,
+        power_steps: FINE_POWER_STEPS,
+        ..base.clone()
+    }
+}
 
 /// The coarse models a multilevel plan explores, each on its own thread: propulsion at each
 /// coarse slot's first velocity (it misjudges the speed dips of turns, yet often finds the
@@ -265,11 +279,7 @@ fn multilevel_plan(
         tolerance: base.tolerance * COARSE_TOLERANCE_FACTOR,
         ..base.clone()
     };
-    // The fine run starts near an optimum: its solves start tighter.
-    let fbase = algorithm::RunOptions {
-        gap_start: FINE_GAP_START,
-        ..base.clone()
-    };
+    let fbase = fine_options(base);
     // The paper-step chain finds other basins but is slow (T = 300 s: 17 s instead of 4 s in
     // all): only with `multi_start`, the option that trades time for quality.
     let n_models = if ctx.scenario.multi_start { 3 } else { 2 };
@@ -422,8 +432,7 @@ pub fn plan_mission_capped(
         };
         let fbase = algorithm::RunOptions {
             max_iterations: fine_iterations.min(s.max_iterations),
-            gap_start: FINE_GAP_START,
-            ..base.clone()
+            ..fine_options(&base)
         };
         let n_models = if s.multi_start { 3 } else { 2 };
         multilevel_runs(&ctx, f, design, (&cbase, &fbase), n_models, obs).ok()
@@ -500,6 +509,7 @@ fn run_options(s: &Scenario, design: Design) -> algorithm::RunOptions {
         max_iterations: s.max_iterations,
         tolerance: s.tolerance,
         gap_start: algorithm::GAP_TOL_START,
+        power_steps: algorithm::POWER_STEPS,
         name: String::new(),
     }
 }
