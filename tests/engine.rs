@@ -443,7 +443,13 @@ fn flown_averages_keep_the_budgets(s: Scenario) {
     );
     for p in &sent {
         assert!(p.velocity_mps.norm() <= s.v_max_mps * (1.0 + 1e-9));
-        assert!(p.acceleration_mps2.norm() <= s.a_max_mps2 * (1.0 + 1e-9));
+        assert!(
+            p.acceleration_mps2.norm() <= s.a_max_mps2 * (1.0 + 1e-9),
+            "slot {} plan {} accel {:e} over",
+            p.slot,
+            p.plan_id,
+            p.acceleration_mps2.norm() / s.a_max_mps2 - 1.0
+        );
     }
 }
 

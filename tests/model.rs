@@ -165,3 +165,37 @@ fn validate_names_every_violated_constraint() {
     p.receive_fraction.pop();
     assert!(has(&p, &|v| matches!(v, Violation::Shape(_))));
 }
+
+#[test]
+fn limits_rounded_brings_solver_rounding_to_the_limit_and_leaves_real_excess_and_given_velocities()
+{
+    let mut s = two_slot_scenario();
+    s.v_max_mps = 20.0; // the plan flies at exactly 20 m/s
+    s.a_max_mps2 = 5.0;
+    let mut p = two_slot_plan(&s);
+    p.velocity_mps[1] = v(20.0 * (1.0 + 1e-8), 0.0);
+    p.acceleration_mps2[0] = v(0.0, 5.0 * (1.0 + 1e-8));
+    p.acceleration_mps2[1] = v(0.0, 6.0);
+    let r = p.clone().with_limits_rounded(&s, None);
+    assert!(
+        r.velocity_mps[1].norm() <= s.v_max_mps,
+        "{}",
+        r.velocity_mps[1]
+    );
+    assert!(r.acceleration_mps2[0].norm() <= s.a_max_mps2);
+    assert!((r.acceleration_mps2[0].norm() - s.a_max_mps2).abs() < 1e-12);
+    assert_eq!(
+        r.acceleration_mps2[1],
+        v(0.0, 6.0),
+        "a real excess is left to validate"
+    );
+    assert!(validate(&s, &r)
+        .iter()
+        .any(|x| matches!(x, Violation::Acceleration { n: 1, .. })));
+    // A replan's given boundary velocity may exceed a lowered v_max: it stays as given.
+    let mut q = two_slot_plan(&s);
+    q.velocity_mps[0] = v(20.0 * (1.0 + 1e-8), 0.0);
+    let given = q.velocity_mps[0];
+    let r = q.with_limits_rounded(&s, Some(given));
+    assert_eq!(r.velocity_mps[0], given);
+}

@@ -9,6 +9,9 @@
 use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
+use super::validate::within_limit;
+use super::Scenario;
+
 /// Trajectory and radio resources for N slots.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Plan {
@@ -40,6 +43,35 @@ impl Plan {
         {
             if *x == 0.0 {
                 *x = 0.0;
+            }
+        }
+        self
+    }
+
+    /// The plan with speeds and accelerations that exceed `v_max_mps` and `a_max_mps2` only by
+    /// the solver's rounding (within validation's tolerance) scaled down to the limit, so no
+    /// published value reads above a limit. Larger excesses are kept for validation to refuse,
+    /// and so are a replan's given boundary velocities (`velocity_final` set, as in
+    /// `validate_with`). The kinematics change by far less than their tolerance.
+    pub fn with_limits_rounded(
+        mut self,
+        s: &Scenario,
+        velocity_final: Option<Vector2<f64>>,
+    ) -> Self {
+        let n = self.slots();
+        let clamp = |x: &mut Vector2<f64>, limit: f64| {
+            let norm = x.norm();
+            if norm > limit && within_limit(norm, limit) {
+                *x *= limit / norm;
+            }
+        };
+        for a in &mut self.acceleration_mps2 {
+            clamp(a, s.a_max_mps2);
+        }
+        for (i, v) in self.velocity_mps.iter_mut().enumerate() {
+            let given = velocity_final.is_some() && (i == 0 || i == n);
+            if !given {
+                clamp(v, s.v_max_mps);
             }
         }
         self

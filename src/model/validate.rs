@@ -12,6 +12,11 @@ const TOL_REL: f64 = 1e-6;
 /// Tolerance on information causality, bit (well below one bit over a whole mission).
 const TOL_BITS: f64 = 1e-3;
 
+/// Whether a norm `x` keeps to its `limit` up to the tolerance on inequality limits.
+pub(crate) fn within_limit(x: f64, limit: f64) -> bool {
+    x <= limit * (1.0 + TOL_REL) + 1e-9
+}
+
 /// One violated constraint of (P1).
 #[derive(Debug, Clone, PartialEq)]
 pub enum Violation {
@@ -178,7 +183,7 @@ pub fn validate_with(
                 error_mps: ev,
             });
         }
-        if a.norm() > s.a_max_mps2 * (1.0 + TOL_REL) + 1e-9 {
+        if !within_limit(a.norm(), s.a_max_mps2) {
             out.push(Violation::Acceleration {
                 n: i,
                 accel_mps2: a.norm(),
@@ -193,7 +198,7 @@ pub fn validate_with(
     for (i, v) in plan.velocity_mps.iter().enumerate() {
         // A replan's boundary velocities are given (see `validate_with`), not planned.
         let given = velocity_final.is_some() && (i == 0 || i == n);
-        if !given && v.norm() > s.v_max_mps * (1.0 + TOL_REL) + 1e-9 {
+        if !given && !within_limit(v.norm(), s.v_max_mps) {
             out.push(Violation::Speed {
                 n: i,
                 speed_mps: v.norm(),

@@ -527,7 +527,11 @@ fn finish(
         run,
         slot_iterations,
     } = finished;
-    let plan = run.iterate.to_plan(ctx).without_negative_zeros();
+    let plan = run
+        .iterate
+        .to_plan(ctx)
+        .without_negative_zeros()
+        .with_limits_rounded(s, mission.final_velocity_mps);
     let violations = validate_with(s, &plan, mission.final_velocity_mps);
     if !violations.is_empty() {
         return Err(PlanError::NoValidPlan(
