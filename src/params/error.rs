@@ -28,7 +28,7 @@ pub enum ParamsError {
         path: PathBuf,
         /// Its size.
         bytes: u64,
-        /// [`limits::MAX_TEXT_FILE_BYTES`].
+        /// [`crate::model::limits::MAX_TEXT_FILE_BYTES`].
         limit: u64,
     },
     /// The text is not valid YAML (syntax error, duplicate key, ...).

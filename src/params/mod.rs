@@ -1,14 +1,14 @@
 //! ROS 2 parameters for the planner: the typed parameter table, get/set with validation, and
 //! ROS 2 parameter files (`<node>:` / `ros__parameters:`) in and out.
 //!
-//! The parameter names are the field names of [`Scenario`]; every value is one of the ROS 2
-//! parameter kinds ([`ParamValue`]). Loading starts from [`Scenario::paper`] and applies the
+//! The parameter names are the field names of [`Scenario`](crate::model::Scenario); every value is one of the ROS 2
+//! parameter kinds ([`ParamValue`]). Loading starts from [`Scenario::paper`](crate::model::Scenario::paper) and applies the
 //! file on top, so a file only needs the parameters it changes.
 //!
 //! Unset peak powers: ROS 2 parameters cannot be "unset" from a YAML file, so
 //! `source_power_peak_dbm` / `relay_power_peak_dbm` use the Double `+inf` (YAML `.inf`) for
 //! "no per-slot cap". It is the physically honest value (a cap at infinite power binds
-//! nothing, matching [`Scenario::source_power_peak_w`]) and both `rcl_yaml_param_parser` and
+//! nothing, matching [`Scenario::source_power_peak_w`](crate::model::Scenario::source_power_peak_w)) and both `rcl_yaml_param_parser` and
 //! YAML libraries read `.inf` as a double. `None` is reported, dumped and accepted as `+inf`;
 //! `.nan` and `-.inf` are rejected like any other non-finite value.
 //!
