@@ -609,6 +609,18 @@ fn median(mut xs: Vec<f64>) -> f64 {
     xs.get(xs.len() / 2).copied().unwrap_or(f64::NAN)
 }
 
+/// The `q` quantile of `xs` (0 < q < 1), interpolated between the two nearest values; NaN
+/// for no values.
+fn quantile(mut xs: Vec<f64>, q: f64) -> f64 {
+    xs.sort_by(f64::total_cmp);
+    let Some(last) = xs.len().checked_sub(1) else {
+        return f64::NAN;
+    };
+    let at = q * last as f64;
+    let (lo, hi) = (at.floor() as usize, at.ceil() as usize);
+    xs[lo] + (xs[hi] - xs[lo]) * (at - lo as f64)
+}
+
 fn cmd_bench(a: BenchArgs) -> Result<(), CliError> {
     if cfg!(debug_assertions) {
         eprintln!(
@@ -845,7 +857,12 @@ fn bench_scenarios(dir: &Path, jobs: usize) -> Result<(), CliError> {
     };
     let rows = crate::bench::compare_scenarios(&files, jobs, &print)
         .map_err(|e| CliError::Other(e.to_string()))?;
-    let ratios: Vec<f64> = rows.iter().map(|r| r.ratio_to_algorithm1).collect();
+    // A scenario where no design has any secrecy (0 / 0) has no ratio.
+    let ratios: Vec<f64> = rows
+        .iter()
+        .map(|r| r.ratio_to_algorithm1)
+        .filter(|r| r.is_finite())
+        .collect();
     let below_dcf = rows
         .iter()
         .filter(|r| r.default_bits_per_joule < r.dcf_bits_per_joule)
@@ -854,13 +871,16 @@ fn bench_scenarios(dir: &Path, jobs: usize) -> Result<(), CliError> {
     let below = ratios.iter().filter(|&&r| r < 0.995).count();
     let time = |f: fn(&crate::bench::ScenarioRow) -> f64| median(rows.iter().map(f).collect());
     outln!(
-        "\ndefault / algorithm 1: min {:.4}, median {:.4}, max {:.4}; {} of {} more than 0.5 % below; \
-         {} below DCF/wo; median time {:.2} s (default) vs {:.2} s (algorithm 1)",
+        "\ndefault / algorithm 1 over the {} scenarios with any secrecy (of {}): min {:.4}, lower \
+         quartile {:.4}, median {:.4}, max {:.4}; {} more than 0.5 % below; {} below DCF/wo; \
+         median time {:.2} s (default) vs {:.2} s (algorithm 1)",
+        ratios.len(),
+        rows.len(),
         min,
-        median(ratios.clone()),
+        quantile(ratios.clone(), 0.25),
+        quantile(ratios.clone(), 0.5),
         ratios.iter().copied().fold(f64::NEG_INFINITY, f64::max),
         below,
-        rows.len(),
         below_dcf,
         time(|r| r.default_time_s),
         time(|r| r.algorithm1_time_s)
@@ -925,4 +945,17 @@ fn cmd_make_bag(a: MakeBagArgs) -> Result<(), CliError> {
     let n = crate::bag::make::make_bag(&o).map_err(bag_error)?;
     eprintln!("wrote {} ({n} messages)", a.output.display());
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::quantile;
+
+    #[test]
+    fn quantiles_interpolate_between_the_nearest_values() {
+        assert_eq!(quantile(vec![4.0, 1.0, 3.0, 2.0], 0.5), 2.5);
+        assert_eq!(quantile(vec![4.0, 1.0, 3.0, 2.0], 0.25), 1.75);
+        assert_eq!(quantile(vec![7.0], 0.25), 7.0);
+        assert!(quantile(Vec::new(), 0.5).is_nan());
+    }
 }
