@@ -379,7 +379,17 @@ pub fn plan_mission_observed(
             iterate: Iterate::from_plan(p),
             step: final_step,
         };
-        run_starts(&ctx, vec![st], &base, "", obs)?
+        // A warm start is near an optimum, as a chain's fine run is: with the joint step, one
+        // power step per outer iteration suffices there too.
+        let warm = algorithm::RunOptions {
+            power_steps: if final_step == Step5::Joint {
+                FINE_POWER_STEPS
+            } else {
+                base.power_steps
+            },
+            ..base.clone()
+        };
+        run_starts(&ctx, vec![st], &warm, "", obs)?
     } else if let Some(f) = coarse {
         // A mission too tight for controls held over coarse slots (or a failed coarse
         // chain) falls back to the mission's own grid.
