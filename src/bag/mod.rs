@@ -4,7 +4,7 @@
 //!   file) in either storage ([`reader_mcap`], [`reader_sqlite`]), with rosbag2's zstd
 //!   file or message compression and MCAP's lz4 / zstd chunks.
 //! - [`writer`] writes rosbag2 bags as Jazzy does (MCAP, or SQLite3 for inputs).
-//! - [`replay`] feeds the messages to the engine in log-time order on the bag's clock, runs
+//! - [`replay`](mod@replay) feeds the messages to the engine in log-time order on the bag's clock, runs
 //!   solves inline (so outputs never depend on wall time) and records what the node would
 //!   publish.
 //! - [`make`] writes scripted input bags (a walking eavesdropper, static positions).

@@ -6,7 +6,7 @@
 //! power (capped below `v_max_mps`), then circles the final point at that speed. Both radios
 //! are silent (zero power: nothing can leak and every budget holds). The speed falls to the
 //! limit as fast as `a_max_mps2` allows and never rises above it afterwards: the update moves
-//! v[n] straight toward a wanted velocity within the limit, and |v| is convex along that line.
+//! v\[n\] straight toward a wanted velocity within the limit, and |v| is convex along that line.
 
 use nalgebra::Vector2;
 

@@ -71,7 +71,7 @@ fn mean(energy_j: f64, time_s: f64) -> f64 {
 
 /// The average power, W, that `remaining_slots` slots of `slot_s` may use so that the
 /// mission's `mission_slots` slots average at most `budget_w`, after `committed_j` has been
-/// (or will be) spent; at least [`SPENT_BUDGET_SHARE`] of `budget_w`.
+/// (or will be) spent; at least `SPENT_BUDGET_SHARE` of `budget_w`.
 pub fn remaining_average_w(
     budget_w: f64,
     mission_slots: u32,

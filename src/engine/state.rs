@@ -142,7 +142,7 @@ impl Engine {
     /// The engine of a saved mission, resumed at `now_s` by node `node` started with the
     /// parameters `launch`, and what to publish at once (the plan in force again, logs).
     ///
-    /// Refused ([`check`]): a state of another node, or of a mission with other `slot_s` or
+    /// Refused (by `check`): a state of another node, or of a mission with other `slot_s` or
     /// `horizon_s`; a scenario, plan, ledger or plan id out of its range; a clock that does
     /// not fit the saved one. Otherwise the saved live parameters and positions win over `launch` (those
     /// that differ are logged). The slots that passed while no node ran are counted as

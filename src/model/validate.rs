@@ -24,19 +24,19 @@ pub enum Violation {
     Shape(String),
     /// A value is NaN or infinite.
     NonFinite(String),
-    /// q[0] != q0 (eq. initial_location_constraint).
+    /// q\[0\] != q0 (eq. initial_location_constraint).
     Start { error_m: f64 },
-    /// q[N] != qF (eq. Final_location_constraint).
+    /// q\[N\] != qF (eq. Final_location_constraint).
     Final { error_m: f64 },
-    /// q[n+1] != q[n] + v[n] dt + a[n] dt^2 / 2 (eq. location_va_relationship).
+    /// q[n+1] != q\[n\] + v\[n\] dt + a\[n\] dt^2 / 2 (eq. location_va_relationship).
     Position { n: usize, error_m: f64 },
-    /// v[n+1] != v[n] + a[n] dt (eq. l_velocity_a_relationship).
+    /// v[n+1] != v\[n\] + a\[n\] dt (eq. l_velocity_a_relationship).
     Velocity { n: usize, error_mps: f64 },
-    /// v[0] != v[N] (eq. va_constraints).
+    /// v\[0\] != v\[N\] (eq. va_constraints).
     Periodic { error_mps: f64 },
-    /// |v[n]| > V_max.
+    /// |v\[n\]| > V_max.
     Speed { n: usize, speed_mps: f64 },
-    /// |a[n]| > a_max.
+    /// |a\[n\]| > a_max.
     Acceleration { n: usize, accel_mps2: f64 },
     /// A negative or above-peak power in slot n.
     Power {
@@ -50,7 +50,7 @@ pub enum Violation {
         average_w: f64,
         budget_w: f64,
     },
-    /// lambda[n] outside [0, 1].
+    /// lambda\[n\] outside [0, 1].
     Schedule { n: usize, lambda: f64 },
     /// Forwarded more than received securely up to slot n (eq. casual_constraint).
     Causality { n: usize, deficit_bits: f64 },
@@ -106,13 +106,13 @@ impl fmt::Display for Violation {
     }
 }
 
-/// `velocity_final` is the velocity the mission must end with: `None` for (P1)'s v[0] = v[N].
+/// `velocity_final` is the velocity the mission must end with: `None` for (P1)'s v\[0\] = v\[N\].
 pub fn validate(s: &Scenario, plan: &Plan) -> Vec<Violation> {
     validate_with(s, plan, None)
 }
 
 /// As [`validate`], with an explicit final velocity (replans end as the mission would). A
-/// replan's boundary velocities v[0] and v[N] are given states, so the speed limit is not
+/// replan's boundary velocities v\[0\] and v\[N\] are given states, so the speed limit is not
 /// checked on them (a v_max lowered in flight binds on the planned slots).
 pub fn validate_with(
     s: &Scenario,

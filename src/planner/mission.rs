@@ -5,20 +5,20 @@ use nalgebra::Vector2;
 use crate::model::Scenario;
 
 /// Boundary conditions of one planning run. A new mission is (P1): start and final points
-/// from the scenario, free start velocity with v[0] = v[N], empty relay buffer. A replan
+/// from the scenario, free start velocity with v\[0\] = v\[N\], empty relay buffer. A replan
 /// starts from the UAV's current state with the relay buffer it carries and must end at the
 /// same final point with the mission's final velocity.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Mission {
     /// Number of slots N.
     pub slots: usize,
-    /// q[0], m.
+    /// q\[0\], m.
     pub start_xy_m: Vector2<f64>,
-    /// v[0], m/s; `None` leaves it free (then v[N] = v[0], eq. va_constraints).
+    /// v\[0\], m/s; `None` leaves it free (then v\[N\] = v\[0\], eq. va_constraints).
     pub start_velocity_mps: Option<Vector2<f64>>,
-    /// q[N], m.
+    /// q\[N\], m.
     pub final_xy_m: Vector2<f64>,
-    /// v[N], m/s; `None` means v[N] = v[0].
+    /// v\[N\], m/s; `None` means v\[N\] = v\[0\].
     pub final_velocity_mps: Option<Vector2<f64>>,
     /// Secure bits in the relay buffer before slot 1, bit.
     pub initial_buffer_bits: f64,
