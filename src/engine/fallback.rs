@@ -11,11 +11,8 @@
 use nalgebra::Vector2;
 
 use crate::model::energy::min_power_speed_mps;
-use crate::model::validate::Violation;
+use crate::model::validate::{within_limit, Violation};
 use crate::model::{Plan, Scenario};
-
-/// Relative tolerance on a limit, as `validate` allows.
-const TOL_REL: f64 = 1e-6;
 
 /// The per-slot limits of `s` (speed, acceleration, peak powers) that `plan` breaks from its
 /// slot `from` (0-based) on. Its state before that slot is given, not planned: speeds are
@@ -23,7 +20,8 @@ const TOL_REL: f64 = 1e-6;
 /// replan, too (it must be within the limit as well).
 pub fn limit_breaches_from(s: &Scenario, plan: &Plan, from: usize) -> Vec<Violation> {
     let mut out = Vec::new();
-    let over = |x: f64, limit: f64| x > limit * (1.0 + TOL_REL) + 1e-9;
+    // The tolerance `validate` allows.
+    let over = |x: f64, limit: f64| !within_limit(x, limit);
     for (n, v) in plan.velocity_mps.iter().enumerate().skip(from + 1) {
         if over(v.norm(), s.v_max_mps) {
             out.push(Violation::Speed {

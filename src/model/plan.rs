@@ -9,7 +9,7 @@
 use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
-use super::validate::within_limit;
+use super::validate::{velocity_given, within_limit};
 use super::Scenario;
 
 /// Trajectory and radio resources for N slots.
@@ -69,8 +69,7 @@ impl Plan {
             clamp(a, s.a_max_mps2);
         }
         for (i, v) in self.velocity_mps.iter_mut().enumerate() {
-            let given = velocity_final.is_some() && (i == 0 || i == n);
-            if !given {
+            if !velocity_given(velocity_final, i, n) {
                 clamp(v, s.v_max_mps);
             }
         }

@@ -17,6 +17,17 @@ pub(crate) fn within_limit(x: f64, limit: f64) -> bool {
     x <= limit * (1.0 + TOL_REL) + 1e-9
 }
 
+/// Whether velocity `i` of an `n`-slot plan is given, not planned: a replan's boundary
+/// states v\[0\] and v\[N\] when it must end at `velocity_final`. The speed limit does not
+/// bind them (see `validate_with`).
+pub(crate) fn velocity_given(
+    velocity_final: Option<nalgebra::Vector2<f64>>,
+    i: usize,
+    n: usize,
+) -> bool {
+    velocity_final.is_some() && (i == 0 || i == n)
+}
+
 /// One violated constraint of (P1).
 #[derive(Debug, Clone, PartialEq)]
 pub enum Violation {
@@ -196,9 +207,7 @@ pub fn validate_with(
         out.push(Violation::Periodic { error_mps: ep });
     }
     for (i, v) in plan.velocity_mps.iter().enumerate() {
-        // A replan's boundary velocities are given (see `validate_with`), not planned.
-        let given = velocity_final.is_some() && (i == 0 || i == n);
-        if !given && !within_limit(v.norm(), s.v_max_mps) {
+        if !velocity_given(velocity_final, i, n) && !within_limit(v.norm(), s.v_max_mps) {
             out.push(Violation::Speed {
                 n: i,
                 speed_mps: v.norm(),

@@ -241,7 +241,7 @@ const COARSE_TOLERANCE_FACTOR: f64 = 10.0;
 const FINE_GAP_START: f64 = 1e-6;
 /// Power steps per outer iteration on the fine grid after a coarse start. Its joint step
 /// moves the powers too, exactly in the D link, so a second power step gained nothing
-/// measurable (SEE equal to 4 digits at T = 100, 300, 450 s) and cost 12-20 % of the time.
+/// measurable (SEE equal to 4 digits at T = 100, 300, 450 s) and cost 9-20 % of the time.
 const FINE_POWER_STEPS: usize = 1;
 
 /// How the fine run of a multilevel chain proceeds: it starts near an optimum, so its
