@@ -1,6 +1,7 @@
 //! Algorithm 1: scheduling (P1.1), power (P1.2.2) and trajectory (P1.3.2) in turn, each
 //! step accepted only if the model's SEE of the repaired, valid plan does not drop.
 
+use super::cones::Cones;
 use super::context::{Context, Iterate, Links};
 use super::observe::{Observer, Progress, Subproblem, Work};
 use super::repair::{cap_to_floor, repair};
@@ -40,6 +41,8 @@ pub struct RunOptions {
     pub gap_start: f64,
     /// Power SCA steps (P1.2.2) per outer iteration, at most.
     pub power_steps: usize,
+    /// Cones of the joint step (module `cones`).
+    pub cones: Cones,
     /// Name of the run in progress reports.
     pub name: String,
 }
@@ -383,7 +386,7 @@ pub fn run(
                     };
                     let at = ahead.as_ref().unwrap_or(&base);
                     let r = observed(obs, Subproblem::Joint, &mut sol.joint, |sv| {
-                        joint::step(sv, ctx, at, mu)
+                        joint::step(sv, ctx, at, mu, opts.cones)
                     });
                     let accepted = r.is_ok_and(|step| {
                         let moved = Iterate {

@@ -9,8 +9,12 @@
 //!                       - log2 u,
 //! with u_re <= phi_re^lb (eq. re_lb) and the propulsion terms as in (P1.3.2). One Dinkelbach
 //! step at mu = current SEE: any solution with a nonnegative objective has SEE >= mu.
+//! The logarithms and the cubic propulsion term go into exponential and power cones, or
+//! (`Cones::Symmetric`, the fine grid's and warm replans' form) into second-order cones
+//! only, the logarithms then by minorants tight at the current point (module `cones`).
 
 use super::causality;
+use super::cones::Cones;
 use super::context::{Context, Iterate, Trajectory};
 use super::kinematics::Kinematics;
 use super::trajectory::add_propulsion;
@@ -33,6 +37,7 @@ pub fn step(
     ctx: &Context,
     cur: &Iterate,
     mu: f64,
+    cones: Cones,
 ) -> Result<JointStep, ConicError> {
     let u = ctx.units;
     let n = ctx.n();
@@ -74,7 +79,8 @@ pub fn step(
             // UAV -> D: s <= log2(u + c p) - log2(u_m) - (u - u_m) / (u_m ln 2).
             let um = (qm - wd).norm_squared() + h2;
             let t_rd = m.var();
-            m.le_ln(t_rd * LN2, Affine::term(u_rd, 1.0).plus(pr, ctx.g_relay));
+            let x_rd = Affine::term(u_rd, 1.0).plus(pr, ctx.g_relay);
+            cones.le_ln(&mut m, t_rd * LN2, x_rd, um + ctx.g_relay * prm);
             let sv = m.var();
             sv_out = Some(sv);
             m.nonneg(sv);
@@ -95,7 +101,7 @@ pub fn step(
                     .plus(qy, 2.0 * d.y);
                 m.le(u_re, phi);
                 let nlog = m.var(); // >= -log2 u_re
-                m.exp_cone(Affine::term(nlog, -LN2), 1.0, u_re);
+                cones.ge_neg_ln(&mut m, Affine::term(nlog, LN2), u_re, um);
                 let base = um + ctx.g_relay * prm;
                 let g = 1.0 / (base * LN2);
                 let tangent = Affine::constant(base.log2() - g * (um + ctx.g_relay * prm))
@@ -128,7 +134,8 @@ pub fn step(
             reward.add_term(r, SLACK_PRESSURE);
             if gain0 > 0.0 {
                 let t_sr = m.var();
-                m.le_ln(t_sr * LN2, Affine::term(u_sr, 1.0).plus(ps, ctx.g_source));
+                let x_sr = Affine::term(u_sr, 1.0).plus(ps, ctx.g_source);
+                cones.le_ln(&mut m, t_sr * LN2, x_sr, um + ctx.g_source * psm);
                 let e_se = m.var();
                 for k in 0..ctx.k() {
                     let h = ctx.h_se[k];
@@ -157,7 +164,7 @@ pub fn step(
     }
     m.le(sum_s, nf);
     m.le(sum_r, nf);
-    add_propulsion(&mut m, ctx, &kin, cur, mu, &mut reward);
+    add_propulsion(&mut m, ctx, &kin, cur, mu, &mut reward, cones);
     m.maximize(reward);
     let sol = solver.solve(&m)?;
     Ok(JointStep {

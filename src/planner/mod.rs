@@ -13,6 +13,7 @@
 
 mod algorithm;
 mod causality;
+mod cones;
 mod context;
 mod initial;
 mod joint;
@@ -31,6 +32,7 @@ use std::str::FromStr;
 use thiserror::Error;
 
 pub use algorithm::{Blocks, Step5};
+use cones::Cones;
 pub use context::{Iterate, Trajectory};
 pub use mission::{Mission, Units};
 pub use observe::{Observer, Silent};
@@ -244,13 +246,33 @@ const FINE_GAP_START: f64 = 1e-6;
 /// measurable (SEE equal to 4 digits at T = 100, 300, 450 s) and cost 9-20 % of the time.
 const FINE_POWER_STEPS: usize = 1;
 
+/// Cones of the fine run's joint step. Near an optimum the second-order form's shorter
+/// steps cost little and its solves take 20-40 % fewer interior-point iterations (T = 100,
+/// 300, 450 s: cold plans 9-19 % faster at equal or higher SEE). The coarse runs keep the
+/// exact cones: they decide the basin, and the symmetric form there moved some to worse ones
+/// (T = 450 s: 15.00 instead of 15.14 kbit/J).
+const FINE_CONES: Cones = Cones::Symmetric;
+
+/// The outer iteration of a run that starts near an optimum (a chain's fine run, a warm
+/// replan) with the joint step: one power step, and the joint step in second-order cones.
+/// Plain Algorithm 1 keeps its own.
+fn near_optimum(base: &algorithm::RunOptions) -> algorithm::RunOptions {
+    if base.step != Step5::Joint {
+        return base.clone();
+    }
+    algorithm::RunOptions {
+        power_steps: FINE_POWER_STEPS,
+        cones: FINE_CONES,
+        ..base.clone()
+    }
+}
+
 /// How the fine run of a multilevel chain proceeds: it starts near an optimum, so its
-/// solves start tighter and one power step per outer iteration suffices.
+/// solves start tighter and its outer iteration is [`near_optimum`]'s.
 fn fine_options(base: &algorithm::RunOptions) -> algorithm::RunOptions {
     algorithm::RunOptions {
         gap_start: FINE_GAP_START,
-        power_steps: FINE_POWER_STEPS,
-        ..base.clone()
+        ..near_optimum(base)
     }
 }
 
@@ -379,16 +401,8 @@ pub fn plan_mission_observed(
             iterate: Iterate::from_plan(p),
             step: final_step,
         };
-        // A warm start is near an optimum, as a chain's fine run is: with the joint step, one
-        // power step per outer iteration suffices there too.
-        let warm = algorithm::RunOptions {
-            power_steps: if final_step == Step5::Joint {
-                FINE_POWER_STEPS
-            } else {
-                base.power_steps
-            },
-            ..base.clone()
-        };
+        // A warm start is near an optimum, as a chain's fine run is.
+        let warm = near_optimum(&base);
         run_starts(&ctx, vec![st], &warm, "", obs)?
     } else if let Some(f) = coarse {
         // A mission too tight for controls held over coarse slots (or a failed coarse
@@ -488,11 +502,12 @@ fn starts_with_step(
 }
 
 /// The proposed design on the mission's own grid only, from the usual starts (no coarse
-/// grid): what `bench` times per outer iteration.
+/// grid): what `bench` times per outer iteration. With the joint step its iterations are
+/// the fine run's (one power step, second-order cones); plain Algorithm 1's are its own.
 pub fn plan_single_grid(s: &Scenario, obs: &dyn Observer) -> Result<PlanOutcome, PlanError> {
     let mission = Mission::from_scenario(s);
     let ctx = Context::new(s, mission.clone());
-    let base = run_options(s, Design::Proposed);
+    let base = near_optimum(&run_options(s, Design::Proposed));
     let first = starts_with_step(&ctx, Design::Proposed, base.step, obs)?
         .into_iter()
         .take(1)
@@ -520,6 +535,7 @@ fn run_options(s: &Scenario, design: Design) -> algorithm::RunOptions {
         tolerance: s.tolerance,
         gap_start: algorithm::GAP_TOL_START,
         power_steps: algorithm::POWER_STEPS,
+        cones: Cones::Exact,
         name: String::new(),
     }
 }

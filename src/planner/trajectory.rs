@@ -7,6 +7,7 @@
 //!   cones.
 
 use super::causality;
+use super::cones::Cones;
 use super::context::{Context, Iterate, Trajectory};
 use super::kinematics::Kinematics;
 use crate::conic::{Affine, ConicError, Model, Solver};
@@ -116,7 +117,7 @@ pub fn step(
         let received = Affine::term(r, l);
         causality::add_slot(&mut m, &mut prev, received, forwarded);
     }
-    add_propulsion(&mut m, ctx, &kin, cur, mu, &mut reward);
+    add_propulsion(&mut m, ctx, &kin, cur, mu, &mut reward, Cones::Exact);
     m.maximize(reward);
     let sol = solver.solve(&m)?;
     Ok(TrajectoryStep {
@@ -137,6 +138,7 @@ pub(super) fn add_propulsion(
     cur: &Iterate,
     mu: f64,
     reward: &mut Affine,
+    cones: Cones,
 ) {
     let s = ctx.scenario;
     let u = ctx.units;
@@ -163,7 +165,7 @@ pub(super) fn add_propulsion(
             };
             let (r, e, tau, yv, za) = (m.var(), m.var(), m.var(), m.var(), m.var());
             m.soc(r, vec![vx.clone(), vy.clone()]);
-            m.pow_cone(e, 1.0, r, 1.0 / 3.0);
+            cones.ge_cube(m, e, r);
             // tau^2 <= ||v_m||^2 + 2 v_m'(v - v_m) (eqs. tao, v_lb).
             let phi_v =
                 Affine::constant(-vm.norm_squared()) + vx * (2.0 * vm.x) + vy * (2.0 * vm.y);
