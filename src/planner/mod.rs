@@ -247,10 +247,10 @@ const FINE_GAP_START: f64 = 1e-6;
 const FINE_POWER_STEPS: usize = 1;
 
 /// Cones of the fine run's joint step. Near an optimum the second-order form's shorter
-/// steps cost little and its solves take 20-40 % fewer interior-point iterations (T = 100,
-/// 300, 450 s: cold plans 9-19 % faster at equal or higher SEE). The coarse runs keep the
-/// exact cones: they decide the basin, and the symmetric form there moved some to worse ones
-/// (T = 450 s: 15.00 instead of 15.14 kbit/J).
+/// steps cost little and its solves take about 40 % fewer interior-point iterations (cold
+/// plans at T = 100, 300, 450 s 8-19 % faster at equal or higher SEE). The coarse runs keep
+/// the exact cones: they decide the basin, and the symmetric form there moved some to worse
+/// ones (T = 450 s: 15.00 instead of 15.14 kbit/J).
 const FINE_CONES: Cones = Cones::Symmetric;
 
 /// The outer iteration of a run that starts near an optimum (a chain's fine run, a warm
