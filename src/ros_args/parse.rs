@@ -20,8 +20,8 @@ const LOG_FLAGS: &[&str] = &[
     "--disable-external-lib-logs",
 ];
 
-/// Every option a section knows, for "did you mean" and for spotting a missing value.
-const KNOWN_OPTIONS: &[&str] = &[
+/// The options that take a value, and the section markers.
+const VALUE_OPTIONS: &[&str] = &[
     ROS_ARGS_FLAG,
     ROS_ARGS_END,
     "-p",
@@ -34,13 +34,12 @@ const KNOWN_OPTIONS: &[&str] = &[
     "--log-file-name",
     "-e",
     "--enclave",
-    "--enable-rosout-logs",
-    "--disable-rosout-logs",
-    "--enable-stdout-logs",
-    "--disable-stdout-logs",
-    "--enable-external-lib-logs",
-    "--disable-external-lib-logs",
 ];
+
+/// Every option a section knows, for "did you mean" and for spotting a missing value.
+fn known_options() -> impl Iterator<Item = &'static str> {
+    VALUE_OPTIONS.iter().chain(LOG_FLAGS).copied()
+}
 
 /// Split a command line (without argv\[0\]) into the program's own arguments and the ROS
 /// arguments, validating the latter; see the module docs for the grammar.
@@ -125,7 +124,7 @@ fn take_value<'a>(
     expected: &'static str,
 ) -> Result<&'a str, RosArgsError> {
     match args.get(*i).map(String::as_str) {
-        Some(v) if !KNOWN_OPTIONS.contains(&v) => {
+        Some(v) if !known_options().any(|o| o == v) => {
             *i += 1;
             Ok(v)
         }
@@ -166,10 +165,9 @@ pub(super) fn suggest(arg: &str) -> Option<&'static str> {
     if !arg.starts_with('-') || arg.len() > 64 {
         return None;
     }
-    KNOWN_OPTIONS
-        .iter()
+    known_options()
         .filter(|o| o.len() > 2)
-        .map(|o| (strsim::levenshtein(arg, o), *o))
+        .map(|o| (strsim::levenshtein(arg, o), o))
         .filter(|(d, o)| *d <= 2.max(o.len() / 5))
         .min_by_key(|(d, _)| *d)
         .map(|(_, o)| o)
