@@ -346,9 +346,26 @@ fn a_speed_limit_lowered_in_flight_binds_on_the_replanned_slots() {
             if m.contains("breaks the new limits") && m.contains("over v_max_mps"))),
         "{out:?}"
     );
-    // Slot 2 is flying (its setpoint went at 1.0 s): the fallback flies slot 3.
-    out.extend(drive(&mut e, 2.0, Input::Tick));
-    out.extend(drive(&mut e, 3.0, Input::Tick));
+    // Slot 2 is flying (its setpoint went at 1.0 s): the fallback flies slot 3, and a replan
+    // is asked for from its state, to take over after the engine's lead.
+    let mut now = 2.0;
+    let first = loop {
+        out.extend(drive(&mut e, now, Input::Tick));
+        let asked = out.iter().find_map(|o| match o {
+            Output::SolveRequested(r) => Some(r.first_slot),
+            _ => None,
+        });
+        if let Some(k) = asked {
+            break k;
+        }
+        now += 1.0;
+        assert!(now < 10.0, "no replan asked for: {out:?}");
+    };
+    assert!(first >= 4, "the replan takes over after the fallback's slot: {first}");
+    while now < f64::from(first) - 1.0 {
+        now += 1.0;
+        out.extend(drive(&mut e, now, Input::Tick));
+    }
     let p = plans(&out);
     assert_eq!(p.len(), 2, "{out:?}");
     assert_eq!(
@@ -359,18 +376,21 @@ fn a_speed_limit_lowered_in_flight_binds_on_the_replanned_slots() {
     // Then a replan from the fallback's state meets the limit.
     assert_eq!(
         (p[1].trigger.as_str(), p[1].first_slot),
-        ("parameter v_max_mps", 4)
+        ("parameter v_max_mps", first)
     );
     let v = &p[1].plan.velocity_mps;
     for speed in v[1..v.len() - 1].iter().map(|v| v.norm()) {
         assert!(speed <= v_max * (1.0 + 1e-6), "{speed} > {v_max}");
     }
     // No setpoint after the set goes faster than the UAV was going or the new limit.
+    // Slots 3 to `first`: the fallback's, then the replan's first.
     let sp = setpoints(&out);
-    assert_eq!(sp.len(), 2);
+    assert_eq!(sp.len(), (first - 2) as usize);
     let at_set = p[0].plan.velocity_mps[0].norm().max(v_max);
     assert!(sp.iter().all(|s| s.velocity_mps.norm() <= at_set + 1e-9));
-    assert!(sp[1].velocity_mps.norm() <= v_max * (1.0 + 1e-6));
+    let last = sp.last().expect("setpoints");
+    assert_eq!(last.plan_id, p[1].plan_id);
+    assert!(last.velocity_mps.norm() <= v_max * (1.0 + 1e-6));
 }
 
 /// Flies a whole mission with an eavesdropper walking 5 m/s (a replan every other slot) and

@@ -162,7 +162,13 @@ fn the_multilevel_plan_is_deterministic_and_reports_every_run() {
             best_fine = best_fine.max(last.see_bits_per_joule);
         }
     }
-    assert_eq!(best_fine, a.evaluation.see_bits_per_joule);
+    // Equal up to `Plan::with_limits_rounded`, which brings speeds over a limit by rounding
+    // only back to it.
+    let see = a.evaluation.see_bits_per_joule;
+    assert!(
+        (best_fine - see).abs() <= 1e-9 * see,
+        "best fine run {best_fine}, plan {see}"
+    );
     let totals = p1.totals();
     let names: Vec<String> = totals
         .iter()
@@ -193,4 +199,46 @@ fn one_thread_gives_the_same_plan_as_the_default_pool() {
         .expect("plans");
     assert_eq!(pooled.plan, single.plan);
     assert_eq!(pooled.evaluation, single.evaluation);
+}
+
+#[test]
+fn a_coarse_run_climbs_with_the_papers_step_first_then_the_joint_step() {
+    use relay_planner::planner::{plan_mission_observed, Mission};
+    use relay_planner::profile::Profile;
+    let s = short();
+    let profile = Profile::new();
+    plan_mission_observed(
+        &s,
+        &Mission::from_scenario(&s),
+        Design::Proposed,
+        None,
+        &profile,
+    )
+    .expect("plans");
+    let history = profile.history();
+    let paper_first: Vec<_> = history
+        .iter()
+        .filter(|p| p.run.contains("paper step first") && p.slots < s.slots())
+        .collect();
+    let iterations = paper_first
+        .iter()
+        .map(|p| p.iteration)
+        .max()
+        .unwrap_or_else(|| panic!("no paper-step-first run in {history:?}"));
+    // The default's only trajectory (P1.3.2) solves are that run's first ten iterations;
+    // the rest of its iterations are joint steps.
+    let trajectory_solves = profile
+        .totals()
+        .iter()
+        .find(|(w, _)| relay_planner::profile::work_name(*w) == "trajectory (P1.3.2)")
+        .map_or(0, |(_, t)| t.count);
+    assert_eq!(
+        trajectory_solves as u32,
+        iterations.min(10),
+        "{iterations} iterations"
+    );
+    assert!(
+        iterations > 10,
+        "the run went on past its paper steps: {iterations}"
+    );
 }

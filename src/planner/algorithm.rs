@@ -27,6 +27,19 @@ pub enum Step5 {
     Paper,
     /// The joint power-trajectory step.
     Joint,
+    /// The paper's step for the first this many outer iterations, then the joint step.
+    PaperThenJoint(u32),
+}
+
+impl Step5 {
+    /// The step outer iteration `iteration` (from 1) takes: `Paper` or `Joint`.
+    fn at(self, iteration: u32) -> Step5 {
+        match self {
+            Step5::PaperThenJoint(k) if iteration <= k => Step5::Paper,
+            Step5::PaperThenJoint(_) => Step5::Joint,
+            other => other,
+        }
+    }
 }
 
 /// How one run proceeds.
@@ -373,7 +386,7 @@ pub fn run(
         // power-trajectory problem that replaces it. A failed solve keeps the iterate.
         if blocks.trajectory && see.is_finite() {
             let mu = see * ctx.units.power_w / s.bandwidth_hz;
-            match opts.step {
+            match opts.step.at(iterations) {
                 Step5::Joint => {
                     let base = cur.clone();
                     // Momentum: linearise ahead of the iterate along its last move while
@@ -405,7 +418,8 @@ pub fn run(
                     };
                     momentum_base = Some(base);
                 }
-                Step5::Paper => {
+                // (`at` never returns `PaperThenJoint`.)
+                Step5::Paper | Step5::PaperThenJoint(_) => {
                     let se = se_rates(ctx, &cur.ps_w);
                     let r = observed(obs, Subproblem::Trajectory, &mut sol.trajectory, |sv| {
                         trajectory::step(sv, ctx, &cur, &se, mu)

@@ -276,14 +276,24 @@ fn fine_options(base: &algorithm::RunOptions) -> algorithm::RunOptions {
     }
 }
 
-/// The coarse models a multilevel plan explores, each on its own thread: propulsion at each
-/// coarse slot's first velocity (it misjudges the speed dips of turns, yet often finds the
-/// better basin), propulsion summed over the fine slots (exact energy, lossless transfer),
-/// and, with `multi_start`, the first with the paper's trajectory step on the coarse grid.
+/// Outer iterations of the paper's trajectory step (P1.3.2) before the joint step takes over,
+/// in the coarse model that starts with it.
+const PAPER_FIRST_ITERATIONS: u32 = 10;
+
+/// The coarse models a multilevel plan explores, each on its own thread, with propulsion at
+/// each coarse slot's first velocity (it misjudges the speed dips of turns, yet often finds
+/// the better basin): one climbs with the joint step from the start, one with the paper's
+/// step first (powers held while the trajectory moves, which often leads to another basin),
+/// then the joint step. With `multi_start`, a third sums propulsion over the fine slots
+/// (exact energy, lossless transfer).
 const COARSE_MODELS: [(&str, bool, Step5); 3] = [
     ("coarse energy", false, Step5::Joint),
+    (
+        "coarse energy, paper step first",
+        false,
+        Step5::PaperThenJoint(PAPER_FIRST_ITERATIONS),
+    ),
     ("fine energy", true, Step5::Joint),
-    ("coarse energy, paper step", false, Step5::Paper),
 ];
 
 /// The multilevel start (module `multilevel`): for each coarse model, every start runs on the
@@ -302,8 +312,8 @@ fn multilevel_plan(
         ..base.clone()
     };
     let fbase = fine_options(base);
-    // The paper-step chain finds other basins but is slow (T = 300 s: 17 s instead of 4 s in
-    // all): only with `multi_start`, the option that trades time for quality.
+    // The fine-energy chain's coarse iterations cost about twice the others': only with
+    // `multi_start`, the option that trades time for quality.
     let n_models = if ctx.scenario.multi_start { 3 } else { 2 };
     multilevel_runs(ctx, f, design, (&cbase, &fbase), n_models, obs)
 }
