@@ -361,7 +361,10 @@ fn a_speed_limit_lowered_in_flight_binds_on_the_replanned_slots() {
         now += 1.0;
         assert!(now < 10.0, "no replan asked for: {out:?}");
     };
-    assert!(first >= 4, "the replan takes over after the fallback's slot: {first}");
+    assert!(
+        first >= 4,
+        "the replan takes over after the fallback's slot: {first}"
+    );
     while now < f64::from(first) - 1.0 {
         now += 1.0;
         out.extend(drive(&mut e, now, Input::Tick));
