@@ -198,4 +198,19 @@ fn limits_rounded_brings_solver_rounding_to_the_limit_and_leaves_real_excess_and
     let given = q.velocity_mps[0];
     let r = q.with_limits_rounded(&s, Some(given));
     assert_eq!(r.velocity_mps[0], given);
+    // Scaling to the limit can round one ulp over it; no direction may read above it.
+    let mut s = two_slot_scenario();
+    s.a_max_mps2 = 4.999997491063023;
+    for k in 0..2000 {
+        let angle = f64::from(k) * 0.001;
+        let mut p = two_slot_plan(&s);
+        p.acceleration_mps2[0] = v(angle.cos(), angle.sin()) * (s.a_max_mps2 * (1.0 + 5e-7));
+        let r = p.with_limits_rounded(&s, None);
+        let a = r.acceleration_mps2[0].norm();
+        assert!(
+            a <= s.a_max_mps2,
+            "angle {angle}: {a:e} over {:e}",
+            s.a_max_mps2
+        );
+    }
 }

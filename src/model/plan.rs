@@ -63,6 +63,10 @@ impl Plan {
             let norm = x.norm();
             if norm > limit && within_limit(norm, limit) {
                 *x *= limit / norm;
+                // The scaled norm can round one ulp over the limit.
+                while x.norm() > limit {
+                    *x *= 1.0 - f64::EPSILON;
+                }
             }
         };
         for a in &mut self.acceleration_mps2 {
