@@ -1186,3 +1186,64 @@ fn a_message_of_a_million_eavesdroppers_is_refused_with_its_count() {
     assert!(requests(&out).is_empty());
     assert_eq!(e.diagnostics().inputs_rejected, 1);
 }
+
+#[test]
+fn a_saved_plan_over_a_limit_by_rounding_only_is_published_at_the_limit() {
+    let (mut state, _) = saved_at_slot_10();
+    // Limits lowered so that the plan's fastest state and largest acceleration are over them
+    // by 5e-7 (validation accepts 1e-6), as a file written by a planner with other rounding.
+    let plan = &state.plan.plan;
+    let n = plan.velocity_mps.len();
+    let speed = |i: usize| plan.velocity_mps[i].norm();
+    let fastest = (0..n)
+        .max_by(|&i, &j| speed(i).total_cmp(&speed(j)))
+        .expect("states");
+    assert!(
+        fastest > 0 && fastest < n - 1,
+        "the fastest state is planned, not a given boundary velocity: {fastest}"
+    );
+    let v_max = speed(fastest) / (1.0 + 5e-7);
+    let a_max = plan
+        .acceleration_mps2
+        .iter()
+        .map(|a| a.norm())
+        .fold(0.0, f64::max)
+        / (1.0 + 5e-7);
+    for s in [&mut state.scenario, &mut state.plan.scenario] {
+        s.v_max_mps = v_max;
+        s.a_max_mps2 = a_max;
+    }
+    let first_slot = state.plan.first_slot;
+    // Within validation's tolerance: resumed, not refused.
+    let (mut e, out) = Engine::resume(&short(), state, "/uav1/relay_planner", 10.2)
+        .expect("a plan over a limit by rounding only resumes");
+    let republished = plans(&out);
+    assert_eq!(republished.len(), 1);
+    let p = &republished[0].plan;
+    assert!(
+        p.velocity_mps[1..n - 1].iter().all(|v| v.norm() <= v_max),
+        "{p:?}"
+    );
+    assert!(
+        p.acceleration_mps2.iter().all(|a| a.norm() <= a_max),
+        "{p:?}"
+    );
+    assert!(
+        (p.velocity_mps[fastest].norm() - v_max).abs() <= 1e-9 * v_max,
+        "brought to the limit, not below it"
+    );
+    // The setpoint of the slot that state `fastest` begins (its velocity) reads at the limit.
+    let slot = first_slot + fastest as u32;
+    let mut sent = Vec::new();
+    for k in 11..=slot {
+        sent.extend(
+            setpoints(&drive(&mut e, f64::from(k) - 1.0, Input::Tick))
+                .into_iter()
+                .cloned(),
+        );
+    }
+    assert!(
+        sent.iter().all(|s| s.velocity_mps.norm() <= v_max),
+        "{sent:?}"
+    );
+}

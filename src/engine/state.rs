@@ -175,11 +175,17 @@ impl Engine {
         }
         let mut engine = Engine::new(s.clone(), EngineConfig::from_scenario(s));
         let leg = (!p.fallback).then(|| Leg::first("resumed".into(), false, false, 1, 1));
+        // `check` accepts a plan over a limit by validation's tolerance; as a planned one, it
+        // is published at the limit (its given boundary velocities kept).
+        let plan = p
+            .plan
+            .clone()
+            .with_limits_rounded(&p.scenario, given_final_velocity(p));
         engine.current = Some(ActivePlan {
             plan_id: p.plan_id,
             first_slot: p.first_slot,
-            evaluation: evaluate(&p.scenario, &p.plan),
-            plan: p.plan.clone(),
+            evaluation: evaluate(&p.scenario, &plan),
+            plan,
             scenario: p.scenario.clone(),
             iterations: p.iterations,
             solve_time_s: p.solve_time_s,
@@ -242,6 +248,15 @@ impl Engine {
     }
 }
 
+/// The final velocity a saved plan was made for, if given: the start-up plan ends as it
+/// starts (v[N] = v[0]); a replan at the velocity it was made for, which was checked then, so
+/// its limits are checked (and rounded) at its other velocities only.
+fn given_final_velocity(p: &SavedPlan) -> Option<Vector2<f64>> {
+    (p.first_slot > 1)
+        .then(|| p.plan.velocity_mps.last().copied())
+        .flatten()
+}
+
 /// Why `state` cannot be resumed at `now_s` by `node` started with `launch` (see
 /// [`Engine::resume`]), or the mission slot now.
 fn check(
@@ -295,10 +310,7 @@ fn check(
             state.last_setpoint_slot, p.first_slot
         )));
     }
-    // The start-up plan ends as it starts (v[N] = v[0]); a replan at the velocity it was
-    // made for, which was checked then: its limits are checked here.
-    let final_velocity = (p.first_slot > 1).then(|| p.plan.velocity_mps.last().copied());
-    let mut violations: Vec<String> = validate_with(&p.scenario, &p.plan, final_velocity.flatten())
+    let mut violations: Vec<String> = validate_with(&p.scenario, &p.plan, given_final_velocity(p))
         .iter()
         .chain(&super::fallback::limit_breaches(s, &p.plan))
         .map(|v| v.to_string())
