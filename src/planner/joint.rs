@@ -48,7 +48,7 @@ pub fn step(
     let mut m = Model::new();
     let kin = Kinematics::add(&mut m, ctx);
     let mut reward = Affine::zero();
-    let mut prev = Affine::constant(ctx.buffer0);
+    let mut buffer = causality::Buffer::start(ctx);
     let mut sum_s = Affine::zero();
     let mut sum_r = Affine::zero();
     let mut s_vars = Vec::with_capacity(n);
@@ -160,7 +160,7 @@ pub fn step(
         s_vars.push(sv_out);
         ps_vars.push(ps_out);
         pr_vars.push(pr_out);
-        causality::add_slot(&mut m, &mut prev, received, forwarded);
+        buffer.add_slot(&mut m, received, forwarded);
     }
     m.le(sum_s, nf);
     m.le(sum_r, nf);

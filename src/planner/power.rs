@@ -65,7 +65,7 @@ pub fn step(
     let mut reward = Affine::zero();
     let mut sum_s = Affine::zero();
     let mut sum_r = Affine::zero();
-    let mut prev = Affine::constant(ctx.buffer0);
+    let mut buffer = causality::Buffer::start(ctx);
     let mut ps = Vec::with_capacity(n);
     let mut pr = Vec::with_capacity(n);
     for i in 0..n {
@@ -126,7 +126,7 @@ pub fn step(
         }
         ps.push(ps_i);
         pr.push(pr_i);
-        causality::add_slot(&mut m, &mut prev, received, forwarded);
+        buffer.add_slot(&mut m, received, forwarded);
     }
     // Average budgets (eqs. s_power, r_power), in units of the budget.
     m.le(sum_s, nf);

@@ -45,7 +45,7 @@ pub fn step(
     let mut m = Model::new();
     let kin = Kinematics::add(&mut m, ctx);
     let mut reward = Affine::zero();
-    let mut prev = Affine::constant(ctx.buffer0);
+    let mut buffer = causality::Buffer::start(ctx);
     let mut s_vars = Vec::with_capacity(n);
     for i in 0..n {
         let j = i + 1; // slot n = i + 1 communicates at q[n]
@@ -115,7 +115,7 @@ pub fn step(
         m.le(r, if clip { 0.0 } else { LOOSE });
         reward.add_term(r, SLACK_PRESSURE);
         let received = Affine::term(r, l);
-        causality::add_slot(&mut m, &mut prev, received, forwarded);
+        buffer.add_slot(&mut m, received, forwarded);
     }
     add_propulsion(&mut m, ctx, &kin, cur, mu, &mut reward, Cones::Exact);
     m.maximize(reward);
