@@ -12,10 +12,10 @@ use thiserror::Error;
 use crate::model::{validate::validate, Scenario};
 use crate::output::{human_summary, plan_report, write_outputs, OutputError};
 use crate::params::{load_scenario, set_parameter, to_yaml, ParamValue, ParamsError};
-use crate::planner::observe::Work;
+use crate::planner::observe::{Subproblem, Work};
 use crate::planner::{plan_mission_observed, Design, Mission, PlanError, PlanOutcome};
 use crate::plot::{power_sweep_svg, SweepRow};
-use crate::profile::{work_name, Profile};
+use crate::profile::{work_name, Profile, WorkTotals};
 
 /// `println!` for command output: a closed stdout (e.g. `| head`) ends the program quietly
 /// instead of panicking.
@@ -215,9 +215,13 @@ struct BenchArgs {
     /// Horizons for the cold-plan figures, s.
     #[arg(long, value_delimiter = ',', default_value = "100,300,450")]
     horizons: Vec<f64>,
-    /// Horizons (N slots of 1 s) for time per outer iteration against N.
+    /// Slot counts N for time per outer iteration against N: slots of 1 s (T = N s), then N
+    /// slots over --scaling-horizon-s.
     #[arg(long, value_delimiter = ',', default_value = "100,300,500,700,900")]
     scaling: Vec<f64>,
+    /// Horizon of the second time-per-iteration table, s.
+    #[arg(long, value_name = "T", default_value_t = 300.0)]
+    scaling_horizon_s: f64,
     /// Skip the time-per-iteration figures.
     #[arg(long)]
     no_scaling: bool,
@@ -680,7 +684,7 @@ fn cmd_bench(a: BenchArgs) -> Result<(), CliError> {
         }
     }
     if !a.no_scaling {
-        bench_scaling(&a.scaling)?;
+        bench_scaling(&a.scaling, a.scaling_horizon_s)?;
     }
     if !a.no_replan {
         bench_replan(a.replan_iterations)?;
@@ -689,45 +693,89 @@ fn cmd_bench(a: BenchArgs) -> Result<(), CliError> {
 }
 
 /// Time per outer iteration against N: plain Algorithm 1's iteration and the default
-/// design's fine-grid iteration, from the double-circle start, a fixed number of iterations.
-fn bench_scaling(horizons: &[f64]) -> Result<(), CliError> {
+/// design's fine-grid iteration, from the double-circle start, a fixed number of iterations;
+/// first with slots of 1 s (T = N s: the mission grows with N), then with N slots over one
+/// horizon (the same mission on finer grids). The joint solve's interior-point iterations
+/// and its time per interior-point iteration separate the two ways a solve grows with N.
+fn bench_scaling(slots: &[f64], fixed_horizon_s: f64) -> Result<(), CliError> {
     const ITERATIONS: u32 = 5;
     outln!("\ntime per outer iteration against N ({ITERATIONS} iterations from the double circle, one grid):");
-    outln!(
-        "{:>6} {:>14} {:>14} {:>16} {:>16}",
-        "N",
-        "joint (s/it)",
-        "paper (s/it)",
-        "joint per slot",
-        "paper per slot"
-    );
-    for &t in horizons {
-        let mut row = Vec::new();
-        for joint in [true, false] {
-            let mut s = with_horizon(&Scenario::paper(), t)?;
-            s.max_iterations = ITERATIONS;
-            s.joint_step = joint;
-            let profile = Profile::new();
-            let t0 = Instant::now();
-            let out = crate::planner::plan_single_grid(&s, &profile).map_err(|source| {
-                CliError::Plan {
-                    design: Design::Proposed,
-                    horizon_s: t,
-                    source,
-                }
-            })?;
-            row.push(t0.elapsed().as_secs_f64() / out.iterations.max(1) as f64);
-        }
-        let n = with_horizon(&Scenario::paper(), t)?.slots();
+    let header = || {
         outln!(
-            "{:>6} {:>14.4} {:>14.4} {:>13.3} ms {:>13.3} ms",
-            n,
-            row[0],
-            row[1],
-            row[0] / n as f64 * 1e3,
-            row[1] / n as f64 * 1e3
-        );
+            "{:>6} {:>8} {:>13} {:>13} {:>13} {:>13} {:>10} {:>15}",
+            "N",
+            "slot (s)",
+            "joint (s/it)",
+            "paper (s/it)",
+            "joint/slot",
+            "paper/slot",
+            "joint IPM",
+            "IPM it/slot"
+        )
+    };
+    let tables = [
+        (
+            "slots of 1 s (T = N s)".to_string(),
+            slots.iter().map(|&n| (n, 1.0)).collect::<Vec<_>>(),
+        ),
+        (
+            format!("N slots over T = {fixed_horizon_s} s"),
+            slots
+                .iter()
+                .map(|&n| (fixed_horizon_s, fixed_horizon_s / n))
+                .collect(),
+        ),
+    ];
+    for (title, grid) in &tables {
+        outln!("{title}:");
+        header();
+        for &(horizon_s, slot_s) in grid {
+            let mut base = with_horizon(&Scenario::paper(), horizon_s)?;
+            set_parameter(&mut base, "slot_s", &ParamValue::Double(slot_s))?;
+            let mut per_it = Vec::new();
+            let mut joint_solves = WorkTotals::default();
+            for joint in [true, false] {
+                let mut s = base.clone();
+                s.max_iterations = ITERATIONS;
+                s.joint_step = joint;
+                let profile = Profile::new();
+                let t0 = Instant::now();
+                let out = crate::planner::plan_single_grid(&s, &profile).map_err(|source| {
+                    CliError::Plan {
+                        design: Design::Proposed,
+                        horizon_s,
+                        source,
+                    }
+                })?;
+                per_it.push(t0.elapsed().as_secs_f64() / out.iterations.max(1) as f64);
+                if joint {
+                    joint_solves = profile
+                        .totals()
+                        .into_iter()
+                        .find(|(w, _)| *w == Work::Step(Subproblem::Joint))
+                        .map_or_else(WorkTotals::default, |(_, t)| t);
+                }
+            }
+            let n = base.slots() as f64;
+            let ipm = joint_solves.ipm_iterations as f64;
+            outln!(
+                "{:>6} {:>8.3} {:>13.4} {:>13.4} {:>10.3} ms {:>10.3} ms {:>10.1} {:>12.2} us",
+                n,
+                slot_s,
+                per_it[0],
+                per_it[1],
+                per_it[0] / n * 1e3,
+                per_it[1] / n * 1e3,
+                ipm / joint_solves.count.max(1) as f64,
+                joint_solves.solve_s / ipm.max(1.0) / n * 1e6
+            );
+        }
     }
+    outln!(
+        "(joint/slot, paper/slot: time per outer iteration per slot; joint IPM: interior-point \
+         iterations per joint solve; IPM it/slot: Clarabel's time per interior-point iteration \
+         of the joint solve, per slot)"
+    );
     Ok(())
 }
 
