@@ -12,7 +12,7 @@ use super::context::Context;
 use crate::conic::{Affine, Model};
 
 /// The relay buffer of one subproblem, slot by slot.
-#[derive(Debug, Clone)]
+#[derive(Debug)]
 pub struct Buffer {
     /// b[n-1] in rate units (bit/s/Hz slots).
     prev: Affine,
@@ -34,8 +34,8 @@ impl Buffer {
     pub fn add_slot(&mut self, m: &mut Model, received: Affine, forwarded: Affine) {
         let per_unit = 1.0 / self.scale;
         m.le(forwarded.clone() * per_unit, self.prev.clone() * per_unit);
-        let b = m.var();
-        m.eq((Affine::term(b, self.scale) - (self.prev.clone() + received - forwarded)) * per_unit);
-        self.prev = Affine::term(b, self.scale);
+        let b = Affine::term(m.var(), self.scale);
+        m.eq((b.clone() - (self.prev.clone() + received - forwarded)) * per_unit);
+        self.prev = b;
     }
 }
