@@ -242,3 +242,56 @@ fn a_coarse_run_climbs_with_the_papers_step_first_then_the_joint_step() {
         "the run went on past its paper steps: {iterations}"
     );
 }
+
+#[test]
+fn a_converged_coarse_climb_is_restarted_from_its_trajectory_and_the_better_finished() {
+    use relay_planner::planner::{plan_mission_capped, plan_mission_observed, Mission};
+    use relay_planner::profile::Profile;
+    let mut s = Scenario::paper();
+    s.horizon_s = 100.0;
+    let m = Mission::from_scenario(&s);
+    let profile = Profile::new();
+    let out = plan_mission_observed(&s, &m, Design::Proposed, None, &profile).expect("plans");
+    let history = profile.history();
+    let last_see = |run: &str| {
+        history
+            .iter()
+            .filter(|p| p.run == run)
+            .map(|p| p.see_bits_per_joule)
+            .last()
+            .unwrap_or_else(|| panic!("no run '{run}'"))
+    };
+    let restarts: std::collections::BTreeSet<&str> = history
+        .iter()
+        .filter(|p| p.run.starts_with("restart of "))
+        .map(|p| p.run.as_str())
+        .collect();
+    // One per chain (two without `multi_start`), on the coarse grid, capped.
+    assert_eq!(restarts.len(), 2, "{restarts:?}");
+    for run in &restarts {
+        let points: Vec<_> = history.iter().filter(|p| p.run == *run).collect();
+        assert!(points.iter().all(|p| p.slots < s.slots()), "{run}");
+        assert!(points.iter().all(|p| p.iteration <= 15), "{run}");
+    }
+    // On the paper's scenario both restarts climb past their climbs, and the plan is
+    // finished from one of them (T = 100 s: 15.50 to 16.43 kbit/J on the coarse grid).
+    for run in &restarts {
+        let climb = run.trim_start_matches("restart of ");
+        assert!(
+            last_see(run) > last_see(climb) * 1.02,
+            "{run}: {} after a climb to {}",
+            last_see(run),
+            last_see(climb)
+        );
+    }
+    assert!(out.start.contains("restart of"), "{}", out.start);
+    assert!(validate(&s, &out.plan).is_empty());
+    // A capped climb (the quick plan) has not converged: it is carried over as it is.
+    let quick = Profile::new();
+    plan_mission_capped(&s, &m, 3, 0, &quick).expect("plans");
+    assert!(
+        quick.history().iter().all(|p| !p.run.contains("restart")),
+        "{:?}",
+        quick.history()
+    );
+}

@@ -84,6 +84,8 @@ pub struct RunResult {
     pub history: Vec<f64>,
     /// Outer iterations run.
     pub iterations: u32,
+    /// Whether the run stopped at the tolerance (not at its cap or on request).
+    pub converged: bool,
 }
 
 /// The three persistent solvers, one sparsity pattern each.
@@ -349,6 +351,7 @@ pub fn run(
     let mut rejected_schedules = 0u32;
     let mut beta = 0.0;
     let mut momentum_base: Option<Iterate> = None;
+    let mut converged = false;
     while iterations < opts.max_iterations && !obs.stop_requested() {
         iterations += 1;
         let before = see;
@@ -445,6 +448,7 @@ pub fn run(
             // Coarse-to-fine: a stalled step may only be an inexact solve; converge only at
             // the tightest solver accuracy.
             if gap <= GAP_TOL_END {
+                converged = true;
                 break;
             }
             gap = (gap * 1e-2).max(GAP_TOL_END);
@@ -456,5 +460,6 @@ pub fn run(
         see_bits_per_joule: see,
         history,
         iterations,
+        converged,
     })
 }

@@ -127,6 +127,18 @@ pub struct Iterate {
 }
 
 impl Iterate {
+    /// How every start begins: `traj` with both powers at their averages and every slot's
+    /// receive share at 1/2.
+    pub fn start(s: &Scenario, traj: Trajectory) -> Self {
+        let n = traj.a.len();
+        Iterate {
+            traj,
+            ps_w: vec![s.source_power_avg_w(); n],
+            pr_w: vec![s.relay_power_avg_w(); n],
+            lambda: vec![0.5; n],
+        }
+    }
+
     /// The iterate a plan is (its relay buffer aside).
     pub fn from_plan(p: &Plan) -> Self {
         Iterate {

@@ -353,8 +353,19 @@ struct Coarse<'a> {
     options: &'a algorithm::RunOptions,
 }
 
+/// Outer iterations of a coarse restart, at most (see [`chain`]). It gains most in its first
+/// few (T = 300 s: 16.46 of 16.52 kbit/J after 7), and the mission's grid finishes the job.
+const RESTART_ITERATIONS: u32 = 15;
+
 /// One chain of a multilevel plan: every start on the coarse grid with `model`, the best
-/// carried to the mission's grid (`ctx`) and finished there with `fine`.
+/// restarted once (if it converged) and the better of the two carried to the mission's grid
+/// (`ctx`) and finished there with `fine`.
+///
+/// The restart keeps the converged trajectory and begins its powers and schedule afresh, as
+/// a start does. A climb can end with slots whose powers are near zero: there the power step,
+/// linearised at that point, and the trajectory, whose rates do not depend on its position
+/// without power, both stand still. From even powers the same trajectory climbs past it
+/// (T = 300 s: 15.95 to 16.52 kbit/J on the coarse grid, 15.40 to 15.94 finished).
 fn chain(
     ctx: &Context,
     coarse: &Coarse,
@@ -367,7 +378,38 @@ fn chain(
         .with_propulsion_samples(if sampled { f } else { 1 });
     let starts = starts_with_step(&cctx, coarse.design, step, obs)?;
     let level = format!("{} s slots, {model}", coarse.scenario.slot_s);
-    let best = run_starts(&cctx, starts, coarse.options, &level, obs)?;
+    let climbed = run_starts(&cctx, starts, coarse.options, &level, obs)?;
+    let best = if climbed.run.converged {
+        let restart = Start {
+            name: format!("restart of {}", climbed.name),
+            iterate: Iterate::start(cctx.scenario, climbed.run.iterate.traj.clone()),
+            step: fine.step,
+        };
+        let capped = algorithm::RunOptions {
+            max_iterations: coarse.options.max_iterations.min(RESTART_ITERATIONS),
+            ..coarse.options.clone()
+        };
+        // (Named after the climb, which carries the level already.)
+        match run_starts(&cctx, vec![restart], &capped, "", obs) {
+            Ok(restarted) => {
+                let slot_iterations = climbed.slot_iterations + restarted.slot_iterations;
+                let better = if restarted.run.see_bits_per_joule > climbed.run.see_bits_per_joule
+                {
+                    restarted
+                } else {
+                    climbed
+                };
+                Finished {
+                    slot_iterations,
+                    ..better
+                }
+            }
+            // A failed restart leaves the climb as it was.
+            Err(_) => climbed,
+        }
+    } else {
+        climbed
+    };
     let st = Start {
         name: format!("fine, from {}", best.name),
         iterate: multilevel::transfer(ctx, &best.run.iterate, f),
@@ -598,13 +640,7 @@ fn starts(
     obs: &dyn Observer,
 ) -> Result<Vec<(String, Iterate)>, PlanError> {
     let s = ctx.scenario;
-    let n = ctx.n();
-    let with_powers = |traj: Trajectory| Iterate {
-        traj,
-        ps_w: vec![s.source_power_avg_w(); n],
-        pr_w: vec![s.relay_power_avg_w(); n],
-        lambda: vec![0.5; n],
-    };
+    let with_powers = |traj: Trajectory| Iterate::start(s, traj);
     let straight = || -> Result<Trajectory, PlanError> {
         let t = initial::straight(ctx);
         let free =
