@@ -393,8 +393,7 @@ fn chain(
         match run_starts(&cctx, vec![restart], &capped, "", obs) {
             Ok(restarted) => {
                 let slot_iterations = climbed.slot_iterations + restarted.slot_iterations;
-                let better = if restarted.run.see_bits_per_joule > climbed.run.see_bits_per_joule
-                {
+                let better = if restarted.run.see_bits_per_joule > climbed.run.see_bits_per_joule {
                     restarted
                 } else {
                     climbed
