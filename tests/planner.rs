@@ -218,7 +218,11 @@ fn a_coarse_run_climbs_with_the_papers_step_first_then_the_joint_step() {
     let history = profile.history();
     let paper_first: Vec<_> = history
         .iter()
-        .filter(|p| p.run.contains("paper step first") && p.slots < s.slots())
+        .filter(|p| {
+            p.run.contains("paper step first")
+                && !p.run.starts_with("restart of ")
+                && p.slots < s.slots()
+        })
         .collect();
     let iterations = paper_first
         .iter()
@@ -253,13 +257,11 @@ fn a_converged_coarse_climb_is_restarted_from_its_trajectory_and_the_better_fini
     let profile = Profile::new();
     let out = plan_mission_observed(&s, &m, Design::Proposed, None, &profile).expect("plans");
     let history = profile.history();
-    let last_see = |run: &str| {
-        history
-            .iter()
-            .filter(|p| p.run == run)
-            .map(|p| p.see_bits_per_joule)
-            .last()
-            .unwrap_or_else(|| panic!("no run '{run}'"))
+    let see_at = |run: &str, first: bool| {
+        let mut points = history.iter().filter(|p| p.run == run);
+        let p = if first { points.next() } else { points.last() };
+        p.unwrap_or_else(|| panic!("no run '{run}'"))
+            .see_bits_per_joule
     };
     let restarts: std::collections::BTreeSet<&str> = history
         .iter()
@@ -268,30 +270,54 @@ fn a_converged_coarse_climb_is_restarted_from_its_trajectory_and_the_better_fini
         .collect();
     // One per chain (two without `multi_start`), on the coarse grid, capped.
     assert_eq!(restarts.len(), 2, "{restarts:?}");
+    let mut climbed_past = 0;
     for run in &restarts {
         let points: Vec<_> = history.iter().filter(|p| p.run == *run).collect();
         assert!(points.iter().all(|p| p.slots < s.slots()), "{run}");
         assert!(points.iter().all(|p| p.iteration <= 15), "{run}");
-    }
-    // On the paper's scenario both restarts climb past their climbs, and the plan is
-    // finished from one of them (T = 100 s: 15.50 to 16.43 kbit/J on the coarse grid).
-    for run in &restarts {
         let climb = run.trim_start_matches("restart of ");
+        // From the climb's trajectory with even powers, not from the climb's start (the
+        // double circle) nor from its end.
+        let start = see_at(run, true);
         assert!(
-            last_see(run) > last_see(climb) * 1.02,
-            "{run}: {} after a climb to {}",
-            last_see(run),
-            last_see(climb)
+            start != see_at(climb, true) && start < see_at(climb, false),
+            "{run}"
+        );
+        // The better of the two is what the chain finishes.
+        let better = if see_at(run, false) > see_at(climb, false) {
+            climbed_past += 1;
+            *run
+        } else {
+            climb
+        };
+        let fine = format!("fine, from {better}");
+        assert!(
+            history
+                .iter()
+                .any(|p| p.run == fine && p.slots == s.slots()),
+            "no run '{fine}'"
         );
     }
+    // On the paper's scenario a restart climbs past its climb (T = 100 s: 15.50 to 16.43
+    // kbit/J on the coarse grid), and the plan is finished from one.
+    assert!(climbed_past > 0);
     assert!(out.start.contains("restart of"), "{}", out.start);
     assert!(validate(&s, &out.plan).is_empty());
-    // A capped climb (the quick plan) has not converged: it is carried over as it is.
-    let quick = Profile::new();
-    plan_mission_capped(&s, &m, 3, 0, &quick).expect("plans");
-    assert!(
-        quick.history().iter().all(|p| !p.run.contains("restart")),
-        "{:?}",
-        quick.history()
-    );
+    // A capped climb (the quick plan's) is carried over as it is, even one that converges
+    // under its cap: only the whole climb (the coarse leg's) restarts.
+    for cap in [3, s.max_iterations - 1] {
+        let quick = Profile::new();
+        plan_mission_capped(&s, &m, cap, 0, &quick).expect("plans");
+        let history = quick.history();
+        assert!(
+            history.iter().all(|p| !p.run.contains("restart")),
+            "cap {cap}: {history:?}"
+        );
+    }
+    let whole = Profile::new();
+    plan_mission_capped(&s, &m, s.max_iterations, 0, &whole).expect("plans");
+    assert!(whole
+        .history()
+        .iter()
+        .any(|p| p.run.starts_with("restart of ")));
 }

@@ -315,7 +315,14 @@ fn multilevel_plan(
     // The fine-energy chain's coarse iterations cost about twice the others': only with
     // `multi_start`, the option that trades time for quality.
     let n_models = if ctx.scenario.multi_start { 3 } else { 2 };
-    multilevel_runs(ctx, f, design, (&cbase, &fbase), n_models, obs)
+    multilevel_runs(
+        ctx,
+        f,
+        design,
+        (&cbase, &fbase),
+        (n_models, RESTART_ITERATIONS),
+        obs,
+    )
 }
 
 /// The chains of a multilevel plan with the first `n_models` coarse models, their coarse runs
@@ -325,7 +332,7 @@ fn multilevel_runs(
     f: usize,
     design: Design,
     (cbase, fbase): (&algorithm::RunOptions, &algorithm::RunOptions),
-    n_models: usize,
+    (n_models, restart_iterations): (usize, u32),
     obs: &dyn Observer,
 ) -> Result<Finished, PlanError> {
     use rayon::prelude::*;
@@ -336,6 +343,7 @@ fn multilevel_runs(
         factor: f,
         design,
         options: cbase,
+        restart_iterations,
     };
     let results: Vec<(String, Result<Finished, PlanError>)> = COARSE_MODELS[..n_models]
         .par_iter()
@@ -351,6 +359,8 @@ struct Coarse<'a> {
     factor: usize,
     design: Design,
     options: &'a algorithm::RunOptions,
+    /// Outer iterations of the restart of a converged climb; 0: no restart.
+    restart_iterations: u32,
 }
 
 /// Outer iterations of a coarse restart, at most (see [`chain`]). It gains most in its first
@@ -379,14 +389,16 @@ fn chain(
     let starts = starts_with_step(&cctx, coarse.design, step, obs)?;
     let level = format!("{} s slots, {model}", coarse.scenario.slot_s);
     let climbed = run_starts(&cctx, starts, coarse.options, &level, obs)?;
-    let best = if climbed.run.converged {
+    let best = if climbed.run.converged && coarse.restart_iterations > 0 {
+        // The joint step from the first iteration: the paper's step, which holds the powers
+        // while the trajectory moves, would leave the even powers where they are.
         let restart = Start {
             name: format!("restart of {}", climbed.name),
             iterate: Iterate::start(cctx.scenario, climbed.run.iterate.traj.clone()),
-            step: fine.step,
+            step: Step5::Joint,
         };
         let capped = algorithm::RunOptions {
-            max_iterations: coarse.options.max_iterations.min(RESTART_ITERATIONS),
+            max_iterations: coarse.options.max_iterations.min(coarse.restart_iterations),
             ..coarse.options.clone()
         };
         // (Named after the climb, which carries the level already.)
@@ -403,7 +415,8 @@ fn chain(
                     ..better
                 }
             }
-            // A failed restart leaves the climb as it was.
+            // A failed restart leaves the climb as it was (its iterations, unknown, are not
+            // counted in the work).
             Err(_) => climbed,
         }
     } else {
@@ -481,9 +494,10 @@ pub fn plan_mission_observed(
 }
 
 /// A cold plan of the proposed design with capped effort, for anytime planning: the
-/// multilevel plan with at most `coarse_iterations` outer iterations on the coarse grid and
-/// `fine_iterations` on the mission's grid after it (0: the coarse plan carried over and
-/// repaired). With no coarse grid (or `joint_step: false`, which keeps to one grid), at most
+/// multilevel plan with at most `coarse_iterations` outer iterations on the coarse grid (a
+/// converged climb restarted only when `coarse_iterations` allows the whole climb,
+/// `max_iterations`) and `fine_iterations` on the mission's grid after it (0: the coarse plan
+/// carried over and repaired). With no coarse grid (or `joint_step: false`, which keeps to one grid), at most
 /// `fine_iterations` (at least one) on the mission's grid.
 pub fn plan_mission_capped(
     s: &Scenario,
@@ -510,7 +524,14 @@ pub fn plan_mission_capped(
             ..fine_options(&base)
         };
         let n_models = if s.multi_start { 3 } else { 2 };
-        multilevel_runs(&ctx, f, design, (&cbase, &fbase), n_models, obs).ok()
+        // The quick plan's few coarse iterations are carried over as they are (a climb
+        // with no secrecy converges within them); the coarse leg's whole climb restarts.
+        let restart = if coarse_iterations < s.max_iterations {
+            0
+        } else {
+            RESTART_ITERATIONS
+        };
+        multilevel_runs(&ctx, f, design, (&cbase, &fbase), (n_models, restart), obs).ok()
     });
     let finished = match multilevel {
         Some(done) => done,
@@ -639,7 +660,6 @@ fn starts(
     obs: &dyn Observer,
 ) -> Result<Vec<(String, Iterate)>, PlanError> {
     let s = ctx.scenario;
-    let with_powers = |traj: Trajectory| Iterate::start(s, traj);
     let straight = || -> Result<Trajectory, PlanError> {
         let t = initial::straight(ctx);
         let free =
@@ -658,25 +678,25 @@ fn starts(
     };
     let mut out = Vec::new();
     match design {
-        Design::Sf => out.push(("straight".to_string(), with_powers(straight()?))),
+        Design::Sf => out.push(("straight".to_string(), Iterate::start(s, straight()?))),
         Design::Dcf => {
             let t = match circle(1)? {
                 Some(t) => t,
                 None => straight()?,
             };
-            out.push(("double circle, 1 lap".to_string(), with_powers(t)));
+            out.push(("double circle, 1 lap".to_string(), Iterate::start(s, t)));
         }
         Design::Proposed => {
             if let Some(t) = circle(1)? {
-                out.push(("double circle, 1 lap".to_string(), with_powers(t)));
+                out.push(("double circle, 1 lap".to_string(), Iterate::start(s, t)));
             }
             if s.multi_start || out.is_empty() {
                 if s.multi_start {
                     if let Some(t) = circle(2)? {
-                        out.push(("double circle, 2 laps".to_string(), with_powers(t)));
+                        out.push(("double circle, 2 laps".to_string(), Iterate::start(s, t)));
                     }
                 }
-                out.push(("straight".to_string(), with_powers(straight()?)));
+                out.push(("straight".to_string(), Iterate::start(s, straight()?)));
             }
         }
     }
