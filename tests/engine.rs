@@ -273,23 +273,25 @@ fn slow_solves_start_replans_further_ahead() {
         panic!("no start-up request")
     };
     let result = relay_planner::engine::solve(&req);
-    // A 6 s start-up solve of `iters` outer iterations on the mission's grid (the coarse
-    // grid's counted by their share of slots): a replan (capped at replan_max_iterations)
-    // is expected to take 6 / iters * cap s; it leads by 1.5 times that, in slots.
+    // A start-up solve of `iters` outer iterations on the mission's grid (the coarse grid's
+    // counted by their share of slots) taking 0.4 s each: a replan (capped at
+    // replan_max_iterations) is expected to take 0.4 * cap s; it leads by 1.5 times that,
+    // in slots, whatever the planner's iteration count.
     let cap = short().replan_max_iterations;
     let iters = result
         .as_ref()
         .map(|o| o.equivalent_iterations)
         .expect("plans");
     assert!(iters > 1.0);
-    let lead = (1.5 * 6.0 / iters * f64::from(cap)).ceil() as u32;
+    let solve_time_s = 0.4 * iters;
+    let lead = (1.5 * solve_time_s / iters * f64::from(cap)).ceil() as u32;
     assert!(lead > 1, "{iters} iterations");
     e.handle(
         0.0,
         Input::SolveFinished {
             id: req.id,
             result,
-            solve_time_s: 6.0,
+            solve_time_s,
         },
     );
     let out = e.handle(2.5, Input::Eavesdroppers(vec![Vector2::new(100.0, 100.0)]));
