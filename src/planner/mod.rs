@@ -497,8 +497,8 @@ pub fn plan_mission_observed(
 /// multilevel plan with at most `coarse_iterations` outer iterations on the coarse grid (a
 /// converged climb restarted only when `coarse_iterations` allows the whole climb,
 /// `max_iterations`) and `fine_iterations` on the mission's grid after it (0: the coarse plan
-/// carried over and repaired). With no coarse grid (or `joint_step: false`, which keeps to one grid), at most
-/// `fine_iterations` (at least one) on the mission's grid.
+/// carried over and repaired). With no coarse grid (or `joint_step: false`, which keeps to
+/// one grid), at most `fine_iterations` (at least one) on the mission's grid.
 pub fn plan_mission_capped(
     s: &Scenario,
     mission: &Mission,
@@ -524,8 +524,9 @@ pub fn plan_mission_capped(
             ..fine_options(&base)
         };
         let n_models = if s.multi_start { 3 } else { 2 };
-        // The quick plan's few coarse iterations are carried over as they are (a climb
-        // with no secrecy converges within them); the coarse leg's whole climb restarts.
+        // A capped climb (the quick plan's) is carried over as it is, even one that
+        // converged under its cap, so the leg stays within its slot; the coarse leg's whole
+        // climb restarts.
         let restart = if coarse_iterations < s.max_iterations {
             0
         } else {
