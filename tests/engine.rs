@@ -259,55 +259,78 @@ fn the_same_inputs_give_the_same_outputs() {
     assert_eq!(run(), run());
 }
 
-#[test]
-fn slow_solves_start_replans_further_ahead() {
-    let mut e = Engine::new(
-        short(),
-        EngineConfig {
-            replan_threshold_m: 10.0,
-            min_replan_interval_s: 0.0,
-        },
-    );
+/// The request a moved eavesdropper causes at `now_s`, after a start-up solve at 0 s whose
+/// outer iterations on the mission's grid took `per_iteration_s` each.
+fn replan_request_at(per_iteration_s: f64, now_s: f64) -> relay_planner::engine::SolveRequest {
+    let mut e = Engine::new(short(), replanning());
     let mut out = e.start(0.0);
     let Some(Output::SolveRequested(req)) = out.pop() else {
         panic!("no start-up request")
     };
     let result = relay_planner::engine::solve(&req);
-    // A start-up solve of `iters` outer iterations on the mission's grid (the coarse grid's
-    // counted by their share of slots) taking 0.4 s each: a replan (capped at
-    // replan_max_iterations) is expected to take 0.4 * cap s; it leads by 1.5 times that,
-    // in slots, whatever the planner's iteration count.
-    let cap = short().replan_max_iterations;
     let iters = result
         .as_ref()
         .map(|o| o.equivalent_iterations)
         .expect("plans");
     assert!(iters > 1.0);
-    let solve_time_s = 0.4 * iters;
-    let lead = (1.5 * solve_time_s / iters * f64::from(cap)).ceil() as u32;
-    assert!(lead > 1, "{iters} iterations");
     e.handle(
         0.0,
         Input::SolveFinished {
             id: req.id,
             result,
-            solve_time_s,
+            solve_time_s: per_iteration_s * iters,
         },
     );
-    let out = e.handle(2.5, Input::Eavesdroppers(vec![Vector2::new(100.0, 100.0)]));
-    let req = out
-        .iter()
-        .find_map(|o| {
-            if let Output::SolveRequested(r) = o {
-                Some(r.clone())
-            } else {
-                None
-            }
-        })
-        .expect("a replan request");
+    let out = e.handle(
+        now_s,
+        Input::Eavesdroppers(vec![Vector2::new(100.0, 100.0)]),
+    );
+    let reqs = requests(&out);
+    assert_eq!(reqs.len(), 1, "{out:?}");
+    reqs[0].clone()
+}
+
+/// Seconds from `now_s` to the start of a request's first slot (1 s slots from 0 s).
+fn time_to_first_slot_s(req: &relay_planner::engine::SolveRequest, now_s: f64) -> f64 {
+    f64::from(req.first_slot - 1) * short().slot_s - now_s
+}
+
+#[test]
+fn slow_solves_start_replans_further_ahead() {
+    // 0.4 s per outer iteration on the mission's grid (the coarse grid's counted by their
+    // share of slots): a replan, capped at replan_max_iterations, is expected to take
+    // 0.4 * cap s, and its plan starts 1.5 times that after the request, at the first slot
+    // boundary after, whatever the planner's iteration count.
+    let cap = short().replan_max_iterations;
+    let needed_s = 1.5 * 0.4 * f64::from(cap);
+    assert!(needed_s > 1.0);
+    let req = replan_request_at(0.4, 2.5);
+    let lead = 1 + (needed_s - 0.5).ceil() as u32;
     assert_eq!(req.first_slot, 3 + lead);
     assert_eq!(req.mission.slots as u32, 40 - (3 + lead - 1));
     assert_eq!(req.scenario.max_iterations, cap);
+    let ahead_s = time_to_first_slot_s(&req, 2.5);
+    assert!(
+        ahead_s >= needed_s && ahead_s < needed_s + 1.0,
+        "{ahead_s} s"
+    );
+}
+
+#[test]
+fn a_trigger_late_in_a_slot_leads_by_a_slot_more_when_the_solve_needs_more_than_is_left() {
+    // Expected to take 0.4 s, so 0.6 s are needed before the new plan's first slot.
+    let cap = f64::from(short().replan_max_iterations);
+    let per_iteration_s = 0.4 / cap;
+    // Early in slot 6, what is left of it is enough: the plan takes over at slot 7.
+    let early = replan_request_at(per_iteration_s, 5.1);
+    assert_eq!(early.first_slot, 7);
+    // Late in slot 6 it is not: slot 8, not slot 7 with 0.3 s to solve in.
+    let late = replan_request_at(per_iteration_s, 5.7);
+    assert_eq!(late.first_slot, 8);
+    for (req, now_s) in [(&early, 5.1), (&late, 5.7)] {
+        let ahead_s = time_to_first_slot_s(req, now_s);
+        assert!((0.6..1.6).contains(&ahead_s), "{ahead_s} s from {now_s} s");
+    }
 }
 
 #[test]
@@ -900,6 +923,55 @@ fn anytime_replans_fly_a_one_iteration_plan_from_the_next_slot_then_legs() {
         assert!(plan.first_slot > p[0].first_slot || i == 0);
     }
     assert!(!e.refining());
+}
+
+#[test]
+fn a_triggers_first_leg_is_timed_on_the_last_first_legs_pace_not_the_last_legs() {
+    let mut e = Engine::new(anytime(), replanning());
+    start_anytime(&mut e);
+    fly(&mut e, 0, 30);
+    assert!(!e.refining());
+    // The first leg after a move solves at 0.4 s per outer iteration...
+    let out = e.handle(
+        30.05,
+        Input::Eavesdroppers(vec![Vector2::new(100.0, 100.0)]),
+    );
+    let first = requests(&out)[0].clone();
+    let result = relay_planner::engine::solve(&first);
+    let iters = result
+        .as_ref()
+        .map(|o| o.equivalent_iterations.max(1.0))
+        .expect("plans");
+    e.handle(
+        30.05,
+        Input::SolveFinished {
+            id: first.id,
+            result,
+            solve_time_s: 0.4 * iters,
+        },
+    );
+    // ... and the legs after it at 0.5 s a solve, at most 0.1 s per iteration at their
+    // cap of 5.
+    fly(&mut e, 31, 45);
+    assert!(!e.refining(), "the sequence has ended by slot 46");
+    // The next move's first leg fits in what is left of slot 46 (0.95 s) at 0.4 s per
+    // iteration with the lead's margin of 1.5: one iteration, so its plan can take over at
+    // slot 47. Timed on the last leg's pace it would run five (0.75 s at 0.1 s, 2 s at 0.4).
+    let out = e.handle(
+        45.05,
+        Input::Eavesdroppers(vec![Vector2::new(-100.0, 100.0)]),
+    );
+    let reqs = requests(&out);
+    assert_eq!(reqs.len(), 1, "{out:?}");
+    assert!(
+        matches!(
+            reqs[0].leg.kind,
+            relay_planner::engine::LegKind::Warm { cap: 1 }
+        ),
+        "{:?}",
+        reqs[0].leg
+    );
+    assert_eq!(reqs[0].first_slot, 47);
 }
 
 #[test]

@@ -299,6 +299,11 @@ pub struct Engine {
     next_leg: Option<Leg>,
     /// Seconds of solving per outer iteration on the mission's grid, from the last solve.
     pace_s: f64,
+    /// The same from the last solve of a trigger's first warm leg. It starts from a plan made
+    /// for the old positions and has run slower than the legs after it (node, T = 300 s:
+    /// 0.15-0.25 s per iteration against 0.10-0.18), so a first leg timed on the last
+    /// leg's pace came late.
+    first_leg_pace_s: f64,
     /// Factor on the lead after late plans: doubled by each, reset by one on time.
     late_factor: u32,
     /// The plan in force when the solve in flight was asked for: its plan starts from that
@@ -336,6 +341,7 @@ impl Engine {
             final_velocity: None,
             next_leg: None,
             pace_s: 0.0,
+            first_leg_pace_s: 0.0,
             late_factor: 1,
             in_flight_basis: None,
             cancelled: None,
@@ -404,22 +410,23 @@ impl Engine {
     /// Requests the start-up plan.
     pub fn start(&mut self, now_s: f64) -> Vec<Output> {
         let mission = Mission::from_scenario(&self.wanted);
-        let leg = self.first_leg("startup".into(), true);
+        let leg = self.first_leg("startup".into(), true, self.wanted.slot_s);
         let req = self.request(now_s, self.wanted.clone(), mission, None, 1, leg);
         vec![Output::SolveRequested(req)]
     }
 
-    /// The first leg of a sequence for `reason` (`cold`: no plan to warm-start from).
-    fn first_leg(&self, reason: String, cold: bool) -> Leg {
+    /// The first leg of a sequence for `reason` (`cold`: no plan to warm-start from), asked
+    /// for with `window_s` left before the next slot boundary.
+    fn first_leg(&self, reason: String, cold: bool, window_s: f64) -> Leg {
         let s = &self.wanted;
         if self.instant_solves {
             return Leg::first(reason, cold, false, s.replan_max_iterations, u32::MAX);
         }
-        // Outer iterations that fit in one slot's lead at the last solve's pace (before any
-        // solve has reported, the cap alone).
-        let per_iteration_s = LEAD_MARGIN * self.pace_s;
+        // Outer iterations that fit before the next slot boundary, with the lead's margin, at
+        // the last solve's pace (before any solve has reported, the cap alone).
+        let per_iteration_s = LEAD_MARGIN * self.pace_of(cold, 1);
         let fits = if per_iteration_s > 0.0 {
-            (s.slot_s / per_iteration_s)
+            (window_s.clamp(0.0, s.slot_s) / per_iteration_s)
                 .floor()
                 .min(f64::from(u32::MAX)) as u32
         } else {
@@ -784,6 +791,9 @@ impl Engine {
         let (Some(cur_slot), Some(cur)) = (self.slot_at(now_s), self.current.as_ref()) else {
             return;
         };
+        // What is left of the current slot counts: the new plan starts when a slot ends.
+        let start_s = self.mission_start_s.unwrap_or(now_s);
+        let left_s = start_s + f64::from(cur_slot) * self.wanted.slot_s - now_s;
         // After the fallback there is no plan to warm-start from: the sequence starts cold.
         let cold = cur.leg.is_none();
         // A new trigger starts a new sequence (at most one per `min_replan_interval_s`);
@@ -796,7 +806,7 @@ impl Engine {
                 0 => reason.clone(),
                 n => format!("{reason} (and {n} earlier)"),
             };
-            self.first_leg(reason, cold)
+            self.first_leg(reason, cold, left_s)
         } else if let Some(leg) = &self.next_leg {
             leg.clone()
         } else {
@@ -806,7 +816,7 @@ impl Engine {
         // plan starts at slot k + 1, after the solve is expected to end. A lead longer than
         // what remains is shortened (the plan may then arrive late and be retried), rather
         // than no replan at all.
-        let lead = self.lead_slots(&leg);
+        let lead = self.lead_slots(&leg, left_s);
         let most = self.mission_slots.saturating_sub(cur_slot + 1).max(1);
         let mut k = cur_slot + lead.min(most) - 1;
         if matches!(leg.kind, LegKind::Quick | LegKind::Coarse | LegKind::Cold) {
@@ -890,7 +900,7 @@ impl Engine {
             return;
         };
         let mission = Mission::from_scenario(&self.wanted);
-        let leg = self.first_leg(reason, true);
+        let leg = self.first_leg(reason, true, self.wanted.slot_s);
         let req = self.request(now_s, self.wanted.clone(), mission, None, 1, leg);
         out.push(Output::Log(
             Level::Info,
@@ -899,15 +909,32 @@ impl Engine {
         out.push(Output::SolveRequested(req));
     }
 
-    /// Slots from a request to the slot its plan takes over at: 1.5 times the leg's
-    /// expected solve time at the last solve's pace (times the late factor), at least one.
-    fn lead_slots(&self, leg: &Leg) -> u32 {
-        let expected_s = self.pace_s * leg.expected_iterations() * f64::from(self.late_factor);
-        let slots = (LEAD_MARGIN * expected_s / self.wanted.slot_s).ceil();
+    /// Slots from a request to the slot its plan takes over at, when `left_s` of the current
+    /// slot remain: the fewest that leave 1.5 times the leg's expected solve time at the last
+    /// solve's pace (times the late factor) before the plan's first slot, at least one. A
+    /// trigger late in a slot with a solve that needs most of a slot gets two: counted in
+    /// whole slots, it got one and its plan arrived after its slot had begun.
+    fn lead_slots(&self, leg: &Leg, left_s: f64) -> u32 {
+        let cold = !matches!(leg.kind, LegKind::Warm { .. });
+        let expected_s = self.pace_of(cold, leg.number)
+            * leg.expected_iterations()
+            * f64::from(self.late_factor);
+        let beyond_s = LEAD_MARGIN * expected_s - left_s.clamp(0.0, self.wanted.slot_s);
+        let slots = 1.0 + (beyond_s / self.wanted.slot_s).ceil().max(0.0);
         if slots.is_finite() {
             (slots as u32).clamp(1, MAX_LEAD_SLOTS)
         } else {
             MAX_LEAD_SLOTS
+        }
+    }
+
+    /// The pace a leg is timed on: a trigger's first warm leg (number 1, not `cold`) on the
+    /// slower of the last solve's and the last first leg's.
+    fn pace_of(&self, cold: bool, number: u32) -> f64 {
+        if !cold && number <= 1 {
+            self.pace_s.max(self.first_leg_pace_s)
+        } else {
+            self.pace_s
         }
     }
 
@@ -992,7 +1019,7 @@ impl Engine {
         self.pending_trigger = None;
         self.next_leg = None;
         let mission = Mission::from_scenario(&s);
-        let leg = self.first_leg("service: new mission".into(), true);
+        let leg = self.first_leg("service: new mission".into(), true, self.wanted.slot_s);
         let req = self.request(now_s, s, mission, None, 1, leg);
         out.push(Output::SolveRequested(req));
     }
@@ -1034,6 +1061,9 @@ impl Engine {
             .as_ref()
             .map_or(1.0, |o| o.equivalent_iterations.max(1.0));
         self.pace_s = solve_time_s / iterations;
+        if req.leg.number <= 1 && matches!(req.leg.kind, LegKind::Warm { .. }) {
+            self.first_leg_pace_s = self.pace_s;
+        }
         let outcome = match result {
             Ok(o) => o,
             Err(e) => {
