@@ -903,7 +903,8 @@ fn anytime_replans_fly_a_one_iteration_plan_from_the_next_slot_then_legs() {
     let mut out = drive(&mut e, 30.3, Input::Eavesdroppers(moved));
     let reqs = requests(&out);
     assert_eq!(reqs.len(), 1);
-    // As many outer iterations as fit in a slot at the last solve's pace.
+    // As many outer iterations as fit in what is left of the slot at the last solve's pace
+    // (no first leg has run since start-up).
     assert!(matches!(
         reqs[0].leg.kind,
         relay_planner::engine::LegKind::Warm { cap: 1..=5 }

@@ -3,9 +3,9 @@
 //!
 //! A plan can only take over at the slot its first state belongs to, so improvement comes in
 //! legs, each planned from the state the plan in force will have at its anchor slot and
-//! warm-started from that plan. The legs' caps grow (from as many outer iterations as fit in
-//! a slot at the last solve's pace, at least one, doubling up to `replan_max_iterations`) so
-//! the first is ready within a slot and later ones climb further;
+//! warm-started from that plan. The legs' caps grow (from as many outer iterations as fit
+//! before the next slot boundary at the pace of first legs, at least one, doubling up to
+//! `replan_max_iterations`) so the first is ready within a slot and later ones climb further;
 //! the sequence ends with the first leg that converges or gains less than
 //! [`LEG_MIN_GAIN_PER_ITERATION`] per outer iteration.
 //! At start-up (and after the fallback) the first leg is a quick cold plan (a few coarse-grid
@@ -54,7 +54,7 @@ pub const LEG_MIN_GAIN_PER_ITERATION: f64 = 1e-4;
 
 impl Leg {
     /// The first leg for `reason`: quick and cold when `cold`, else warm with `fits` outer
-    /// iterations (`anytime`: as many as fit in a slot, at least one) or
+    /// iterations (`anytime`: as many as fit before the next slot boundary, at least one) or
     /// `replan_max_iterations` (a single replan).
     pub fn first(
         reason: String,

@@ -423,7 +423,7 @@ impl Engine {
             return Leg::first(reason, cold, false, s.replan_max_iterations, u32::MAX);
         }
         // Outer iterations that fit before the next slot boundary, with the lead's margin, at
-        // the last solve's pace (before any solve has reported, the cap alone).
+        // the pace a first leg is timed on (before any solve has reported, the cap alone).
         let per_iteration_s = LEAD_MARGIN * self.pace_of(cold, 1);
         let fits = if per_iteration_s > 0.0 {
             (window_s.clamp(0.0, s.slot_s) / per_iteration_s)
