@@ -976,6 +976,50 @@ fn a_triggers_first_leg_is_timed_on_the_last_first_legs_pace_not_the_last_legs()
 }
 
 #[test]
+fn a_late_first_leg_is_asked_for_again_as_a_first_leg_that_fits_the_next_slot() {
+    let mut e = Engine::new(anytime(), replanning());
+    start_anytime(&mut e);
+    fly(&mut e, 0, 30);
+    assert!(!e.refining());
+    let out = e.handle(
+        30.05,
+        Input::Eavesdroppers(vec![Vector2::new(100.0, 100.0)]),
+    );
+    let first = requests(&out)[0].clone();
+    assert_eq!(first.first_slot, 32);
+    // Its solve ends at 32.2 s, during slot 33, at 0.4 s per outer iteration.
+    let result = relay_planner::engine::solve(&first);
+    let iters = result
+        .as_ref()
+        .map(|o| o.equivalent_iterations.max(1.0))
+        .expect("plans");
+    let mut out = e.handle(
+        32.2,
+        Input::SolveFinished {
+            id: first.id,
+            result,
+            solve_time_s: 0.4 * iters,
+        },
+    );
+    out.extend(e.handle(32.2, Input::Tick));
+    assert!(plans(&out).is_empty(), "a late plan is not published");
+    let reqs = requests(&out);
+    assert_eq!(reqs.len(), 1, "{out:?}");
+    // 0.8 s left of slot 33 fit one iteration at 0.4 s with the lead's margin: the plan can
+    // take over at slot 34 (the same leg with twice the lead would start at slot 36 or later).
+    assert!(
+        matches!(
+            reqs[0].leg.kind,
+            relay_planner::engine::LegKind::Warm { cap: 1 }
+        ),
+        "{:?}",
+        reqs[0].leg
+    );
+    assert_eq!(reqs[0].leg.number, 1);
+    assert_eq!(reqs[0].first_slot, 34);
+}
+
+#[test]
 fn a_newer_trigger_stops_a_refining_leg_and_starts_its_own_sequence() {
     let mut e = Engine::new(anytime(), replanning());
     let out = e.start(0.0);

@@ -808,7 +808,12 @@ impl Engine {
             };
             self.first_leg(reason, cold, left_s)
         } else if let Some(leg) = &self.next_leg {
-            leg.clone()
+            if self.refits(leg) {
+                // A late first leg: as a first leg again, at the pace its solve just set.
+                self.first_leg(leg.reason.clone(), false, left_s)
+            } else {
+                leg.clone()
+            }
         } else {
             return;
         };
@@ -910,15 +915,20 @@ impl Engine {
     }
 
     /// Slots from a request to the slot its plan takes over at, when `left_s` of the current
-    /// slot remain: the fewest that leave 1.5 times the leg's expected solve time at the last
-    /// solve's pace (times the late factor) before the plan's first slot, at least one. A
+    /// slot remain: the fewest that leave 1.5 times the leg's expected solve time at its pace
+    /// (times the late factor) before the plan's first slot, at least one. A
     /// trigger late in a slot with a solve that needs most of a slot gets two: counted in
     /// whole slots, it got one and its plan arrived after its slot had begun.
     fn lead_slots(&self, leg: &Leg, left_s: f64) -> u32 {
         let cold = !matches!(leg.kind, LegKind::Warm { .. });
-        let expected_s = self.pace_of(cold, leg.number)
-            * leg.expected_iterations()
-            * f64::from(self.late_factor);
+        // A refitted first leg is timed on its own late solve: no factor on top.
+        let late = if self.refits(leg) {
+            1
+        } else {
+            self.late_factor
+        };
+        let expected_s =
+            self.pace_of(cold, leg.number) * leg.expected_iterations() * f64::from(late);
         let beyond_s = LEAD_MARGIN * expected_s - left_s.clamp(0.0, self.wanted.slot_s);
         let slots = 1.0 + (beyond_s / self.wanted.slot_s).ceil().max(0.0);
         if slots.is_finite() {
@@ -926,6 +936,14 @@ impl Engine {
         } else {
             MAX_LEAD_SLOTS
         }
+    }
+
+    /// Whether `leg` is a first warm leg of an anytime sequence: its cap is what fits before
+    /// the next slot boundary at the measured pace, sized afresh when it is asked for again
+    /// after its plan came late, and its lead has no late factor (a single replan keeps its
+    /// cap of `replan_max_iterations` and waits for a longer lead).
+    fn refits(&self, leg: &Leg) -> bool {
+        self.wanted.anytime && leg.number <= 1 && matches!(leg.kind, LegKind::Warm { .. })
     }
 
     /// The pace a leg is timed on: a trigger's first warm leg (number 1, not `cold`) on the
@@ -1221,7 +1239,8 @@ impl Engine {
                         st.trigger, st.first_slot
                     ),
                 ));
-                // The same leg again, with a longer lead (a new trigger takes precedence).
+                // The same leg again, with a longer lead, or a first leg that fits (a new
+                // trigger takes precedence).
                 self.next_leg = st.leg;
             } else {
                 self.staged = Some(st);
