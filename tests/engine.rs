@@ -259,6 +259,31 @@ fn the_same_inputs_give_the_same_outputs() {
     assert_eq!(run(), run());
 }
 
+/// Runs `req`'s solve inline and reports it finished at `now_s`, as if each of its outer
+/// iterations on the mission's grid (at least one) took `per_iteration_s`; returns those
+/// iterations and the engine's outputs.
+fn finish_at_pace(
+    e: &mut Engine,
+    req: &relay_planner::engine::SolveRequest,
+    now_s: f64,
+    per_iteration_s: f64,
+) -> (f64, Vec<Output>) {
+    let result = relay_planner::engine::solve(req);
+    let iters = result
+        .as_ref()
+        .map(|o| o.equivalent_iterations)
+        .expect("plans");
+    let out = e.handle(
+        now_s,
+        Input::SolveFinished {
+            id: req.id,
+            result,
+            solve_time_s: per_iteration_s * iters.max(1.0),
+        },
+    );
+    (iters, out)
+}
+
 /// The request a moved eavesdropper causes at `now_s`, after a start-up solve at 0 s whose
 /// outer iterations on the mission's grid took `per_iteration_s` each.
 fn replan_request_at(per_iteration_s: f64, now_s: f64) -> relay_planner::engine::SolveRequest {
@@ -267,20 +292,8 @@ fn replan_request_at(per_iteration_s: f64, now_s: f64) -> relay_planner::engine:
     let Some(Output::SolveRequested(req)) = out.pop() else {
         panic!("no start-up request")
     };
-    let result = relay_planner::engine::solve(&req);
-    let iters = result
-        .as_ref()
-        .map(|o| o.equivalent_iterations)
-        .expect("plans");
+    let (iters, _) = finish_at_pace(&mut e, &req, 0.0, per_iteration_s);
     assert!(iters > 1.0);
-    e.handle(
-        0.0,
-        Input::SolveFinished {
-            id: req.id,
-            result,
-            solve_time_s: per_iteration_s * iters,
-        },
-    );
     let out = e.handle(
         now_s,
         Input::Eavesdroppers(vec![Vector2::new(100.0, 100.0)]),
@@ -926,31 +939,25 @@ fn anytime_replans_fly_a_one_iteration_plan_from_the_next_slot_then_legs() {
     assert!(!e.refining());
 }
 
-#[test]
-fn a_triggers_first_leg_is_timed_on_the_last_first_legs_pace_not_the_last_legs() {
+/// An anytime engine whose start-up sequence has ended, at slot 31 (solves of 0.5 s).
+fn anytime_after_startup() -> Engine {
     let mut e = Engine::new(anytime(), replanning());
     start_anytime(&mut e);
     fly(&mut e, 0, 30);
     assert!(!e.refining());
+    e
+}
+
+#[test]
+fn a_triggers_first_leg_is_timed_on_the_last_first_legs_pace_not_the_last_legs() {
+    let mut e = anytime_after_startup();
     // The first leg after a move solves at 0.4 s per outer iteration...
     let out = e.handle(
         30.05,
         Input::Eavesdroppers(vec![Vector2::new(100.0, 100.0)]),
     );
     let first = requests(&out)[0].clone();
-    let result = relay_planner::engine::solve(&first);
-    let iters = result
-        .as_ref()
-        .map(|o| o.equivalent_iterations.max(1.0))
-        .expect("plans");
-    e.handle(
-        30.05,
-        Input::SolveFinished {
-            id: first.id,
-            result,
-            solve_time_s: 0.4 * iters,
-        },
-    );
+    finish_at_pace(&mut e, &first, 30.05, 0.4);
     // ... and the legs after it at 0.5 s a solve, at most 0.1 s per iteration at their
     // cap of 5.
     fly(&mut e, 31, 45);
@@ -977,10 +984,7 @@ fn a_triggers_first_leg_is_timed_on_the_last_first_legs_pace_not_the_last_legs()
 
 #[test]
 fn a_late_first_leg_is_asked_for_again_as_a_first_leg_that_fits_the_next_slot() {
-    let mut e = Engine::new(anytime(), replanning());
-    start_anytime(&mut e);
-    fly(&mut e, 0, 30);
-    assert!(!e.refining());
+    let mut e = anytime_after_startup();
     let out = e.handle(
         30.05,
         Input::Eavesdroppers(vec![Vector2::new(100.0, 100.0)]),
@@ -988,19 +992,7 @@ fn a_late_first_leg_is_asked_for_again_as_a_first_leg_that_fits_the_next_slot() 
     let first = requests(&out)[0].clone();
     assert_eq!(first.first_slot, 32);
     // Its solve ends at 32.2 s, during slot 33, at 0.4 s per outer iteration.
-    let result = relay_planner::engine::solve(&first);
-    let iters = result
-        .as_ref()
-        .map(|o| o.equivalent_iterations.max(1.0))
-        .expect("plans");
-    let mut out = e.handle(
-        32.2,
-        Input::SolveFinished {
-            id: first.id,
-            result,
-            solve_time_s: 0.4 * iters,
-        },
-    );
+    let (_, mut out) = finish_at_pace(&mut e, &first, 32.2, 0.4);
     out.extend(e.handle(32.2, Input::Tick));
     assert!(plans(&out).is_empty(), "a late plan is not published");
     let reqs = requests(&out);

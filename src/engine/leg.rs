@@ -80,6 +80,12 @@ impl Leg {
         }
     }
 
+    /// Whether this is a sequence's first warm leg: the answer to a trigger, planned from a
+    /// plan made for the old positions.
+    pub fn is_first_warm(&self) -> bool {
+        self.number <= 1 && matches!(self.kind, LegKind::Warm { .. })
+    }
+
     /// The text a plan carries as its `trigger`.
     pub fn label(&self) -> String {
         if self.number <= 1 {

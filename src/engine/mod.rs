@@ -424,7 +424,12 @@ impl Engine {
         }
         // Outer iterations that fit before the next slot boundary, with the lead's margin, at
         // the pace a first leg is timed on (before any solve has reported, the cap alone).
-        let per_iteration_s = LEAD_MARGIN * self.pace_of(cold, 1);
+        let pace_s = if cold {
+            self.pace_s
+        } else {
+            self.first_leg_pace()
+        };
+        let per_iteration_s = LEAD_MARGIN * pace_s;
         let fits = if per_iteration_s > 0.0 {
             (window_s.clamp(0.0, s.slot_s) / per_iteration_s)
                 .floor()
@@ -916,19 +921,22 @@ impl Engine {
 
     /// Slots from a request to the slot its plan takes over at, when `left_s` of the current
     /// slot remain: the fewest that leave 1.5 times the leg's expected solve time at its pace
-    /// (times the late factor) before the plan's first slot, at least one. A
-    /// trigger late in a slot with a solve that needs most of a slot gets two: counted in
-    /// whole slots, it got one and its plan arrived after its slot had begun.
+    /// (times the late factor) before the plan's first slot, at least one. The plan starts
+    /// at a slot boundary, so a trigger late in a slot may need one slot more than one early
+    /// in it.
     fn lead_slots(&self, leg: &Leg, left_s: f64) -> u32 {
-        let cold = !matches!(leg.kind, LegKind::Warm { .. });
         // A refitted first leg is timed on its own late solve: no factor on top.
         let late = if self.refits(leg) {
             1
         } else {
             self.late_factor
         };
-        let expected_s =
-            self.pace_of(cold, leg.number) * leg.expected_iterations() * f64::from(late);
+        let pace_s = if leg.is_first_warm() {
+            self.first_leg_pace()
+        } else {
+            self.pace_s
+        };
+        let expected_s = pace_s * leg.expected_iterations() * f64::from(late);
         let beyond_s = LEAD_MARGIN * expected_s - left_s.clamp(0.0, self.wanted.slot_s);
         let slots = 1.0 + (beyond_s / self.wanted.slot_s).ceil().max(0.0);
         if slots.is_finite() {
@@ -943,17 +951,13 @@ impl Engine {
     /// after its plan came late, and its lead has no late factor (a single replan keeps its
     /// cap of `replan_max_iterations` and waits for a longer lead).
     fn refits(&self, leg: &Leg) -> bool {
-        self.wanted.anytime && leg.number <= 1 && matches!(leg.kind, LegKind::Warm { .. })
+        self.wanted.anytime && leg.is_first_warm()
     }
 
-    /// The pace a leg is timed on: a trigger's first warm leg (number 1, not `cold`) on the
-    /// slower of the last solve's and the last first leg's.
-    fn pace_of(&self, cold: bool, number: u32) -> f64 {
-        if !cold && number <= 1 {
-            self.pace_s.max(self.first_leg_pace_s)
-        } else {
-            self.pace_s
-        }
+    /// The pace a trigger's first warm leg is timed on: the slower of the last solve's and
+    /// the last first leg's.
+    fn first_leg_pace(&self) -> f64 {
+        self.pace_s.max(self.first_leg_pace_s)
     }
 
     /// The anchor at or up to [`MAX_ANCHOR_SHIFT`] slots after `k` that leaves a remainder
@@ -1079,7 +1083,7 @@ impl Engine {
             .as_ref()
             .map_or(1.0, |o| o.equivalent_iterations.max(1.0));
         self.pace_s = solve_time_s / iterations;
-        if req.leg.number <= 1 && matches!(req.leg.kind, LegKind::Warm { .. }) {
+        if req.leg.is_first_warm() {
             self.first_leg_pace_s = self.pace_s;
         }
         let outcome = match result {
