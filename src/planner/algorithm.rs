@@ -56,6 +56,9 @@ pub struct RunOptions {
     pub power_steps: usize,
     /// Cones of the joint step (module `cones`).
     pub cones: Cones,
+    /// Whether the joint step's momentum survives a change of schedule (see
+    /// [`MOMENTUM_START`]).
+    pub momentum_across_schedules: bool,
     /// Name of the run in progress reports.
     pub name: String,
 }
@@ -72,6 +75,12 @@ const SCHEDULE_RETRY: u32 = 5;
 /// last at T = 100 s), along a steady direction; linearising ahead of it takes longer
 /// steps. Every bound of the joint step is valid at any linearisation point, so the step
 /// stays a safe candidate, judged like any other.
+///
+/// A new schedule drops the momentum on the coarse grid, where it changes whole 5 s slots
+/// and the last move says little about the next; there, keeping it moved the paper's
+/// scenario to other basins (T = 300 s 1.3 % higher, T = 450 s 1.1 % lower). Near an
+/// optimum (`momentum_across_schedules`) the schedule LP's changes are small and the
+/// momentum is kept across them.
 const MOMENTUM_START: f64 = 1.0;
 const MOMENTUM_MAX: f64 = 4.0;
 
@@ -293,6 +302,13 @@ fn reattach(ctx: &Context, moved: Iterate, rd_floor: &[f64], obs: &dyn Observer)
     vec![capped, kept]
 }
 
+/// The momentum's linearisation point after a move from `prev` to `cur`: none without
+/// momentum (`beta` 0), nor across a change of schedule unless `across_schedules`.
+fn ahead_of(cur: &Iterate, prev: &Iterate, beta: f64, across_schedules: bool) -> Option<Iterate> {
+    (beta > 0.0 && (across_schedules || prev.lambda == cur.lambda))
+        .then(|| extrapolated(cur, prev, beta))
+}
+
 /// `cur + beta (cur - prev)`, powers clamped at zero: a linearisation point ahead of the
 /// iterate along its last move (the surrogates are valid bounds at any point).
 fn extrapolated(cur: &Iterate, prev: &Iterate, beta: f64) -> Iterate {
@@ -394,12 +410,9 @@ pub fn run(
                     let base = cur.clone();
                     // Momentum: linearise ahead of the iterate along its last move while
                     // that pays; a rejected step drops it until a plain step is accepted.
-                    let ahead = match &momentum_base {
-                        Some(prev) if beta > 0.0 && prev.lambda == cur.lambda => {
-                            Some(extrapolated(&cur, prev, beta))
-                        }
-                        _ => None,
-                    };
+                    let ahead = momentum_base.as_ref().and_then(|prev| {
+                        ahead_of(&cur, prev, beta, opts.momentum_across_schedules)
+                    });
                     let at = ahead.as_ref().unwrap_or(&base);
                     let r = observed(obs, Subproblem::Joint, &mut sol.joint, |sv| {
                         joint::step(sv, ctx, at, mu, opts.cones)
@@ -462,4 +475,46 @@ pub fn run(
         iterations,
         converged,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::planner::context::Trajectory;
+    use nalgebra::Vector2;
+
+    fn iterate(x: f64, lambda: f64) -> Iterate {
+        let p = Vector2::new(x, 0.0);
+        Iterate {
+            traj: Trajectory {
+                q: vec![p; 3],
+                v: vec![p; 3],
+                a: vec![p; 2],
+            },
+            ps_w: vec![x; 2],
+            pr_w: vec![x; 2],
+            lambda: vec![lambda; 2],
+        }
+    }
+
+    #[test]
+    fn momentum_crosses_a_schedule_change_only_when_asked() {
+        let (prev, cur) = (iterate(1.0, 0.5), iterate(2.0, 0.5));
+        let ahead = ahead_of(&cur, &prev, 2.0, false).expect("same schedule: momentum");
+        assert_eq!(ahead.traj.q[0].x, 4.0);
+        assert_eq!(ahead.ps_w, vec![4.0; 2]);
+        assert_eq!(ahead.lambda, cur.lambda);
+        assert!(
+            ahead_of(&cur, &prev, 0.0, true).is_none(),
+            "beta 0: no momentum"
+        );
+        let rescheduled = iterate(2.0, 0.25);
+        assert!(ahead_of(&rescheduled, &prev, 2.0, false).is_none());
+        let across = ahead_of(&rescheduled, &prev, 2.0, true).expect("kept across");
+        assert_eq!(across.traj.q[0].x, 4.0);
+        assert_eq!(
+            across.lambda, rescheduled.lambda,
+            "the new schedule is kept"
+        );
+    }
 }
