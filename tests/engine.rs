@@ -971,13 +971,9 @@ fn a_triggers_first_leg_is_timed_on_the_last_first_legs_pace_not_the_last_legs()
     );
     let reqs = requests(&out);
     assert_eq!(reqs.len(), 1, "{out:?}");
-    assert!(
-        matches!(
-            reqs[0].leg.kind,
-            relay_planner::engine::LegKind::Warm { cap: 1 }
-        ),
-        "{:?}",
-        reqs[0].leg
+    assert_eq!(
+        reqs[0].leg.kind,
+        relay_planner::engine::LegKind::Warm { cap: 1 }
     );
     assert_eq!(reqs[0].first_slot, 47);
 }
@@ -999,13 +995,9 @@ fn a_late_first_leg_is_asked_for_again_as_a_first_leg_that_fits_the_next_slot() 
     assert_eq!(reqs.len(), 1, "{out:?}");
     // 0.8 s left of slot 33 fit one iteration at 0.4 s with the lead's margin: the plan can
     // take over at slot 34 (the same leg with twice the lead would start at slot 36 or later).
-    assert!(
-        matches!(
-            reqs[0].leg.kind,
-            relay_planner::engine::LegKind::Warm { cap: 1 }
-        ),
-        "{:?}",
-        reqs[0].leg
+    assert_eq!(
+        reqs[0].leg.kind,
+        relay_planner::engine::LegKind::Warm { cap: 1 }
     );
     assert_eq!(reqs[0].leg.number, 1);
     assert_eq!(reqs[0].first_slot, 34);

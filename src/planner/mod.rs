@@ -268,14 +268,10 @@ fn near_optimum(base: &algorithm::RunOptions) -> algorithm::RunOptions {
 }
 
 /// How the fine run of a multilevel chain proceeds: it starts near an optimum, so its
-/// solves start tighter and its outer iteration is [`near_optimum`]'s. The schedule LP's
-/// changes there are a few sub-slots, and the joint step's momentum is kept across them
-/// (cold plans at T = 450 s: 166 outer iterations instead of 185). Warm replans, the
-/// anytime legs and the coarse runs drop it (`docs/DESIGN.md`, momentum).
+/// solves start tighter and its outer iteration is [`near_optimum`]'s.
 fn fine_options(base: &algorithm::RunOptions) -> algorithm::RunOptions {
     algorithm::RunOptions {
         gap_start: FINE_GAP_START,
-        momentum_across_schedules: base.step == Step5::Joint,
         ..near_optimum(base)
     }
 }
@@ -315,7 +311,13 @@ fn multilevel_plan(
         tolerance: base.tolerance * COARSE_TOLERANCE_FACTOR,
         ..base.clone()
     };
-    let fbase = fine_options(base);
+    // A converged plan's fine runs keep the joint step's momentum across the schedule LP's
+    // changes on the fine grid (T = 450 s: 166 outer iterations instead of 185). Warm
+    // replans, the anytime legs and the coarse runs drop it (`docs/DESIGN.md`, momentum).
+    let fbase = algorithm::RunOptions {
+        momentum_across_schedules: base.step == Step5::Joint,
+        ..fine_options(base)
+    };
     // The fine-energy chain's coarse iterations cost about twice the others': only with
     // `multi_start`, the option that trades time for quality.
     let n_models = if ctx.scenario.multi_start { 3 } else { 2 };
@@ -523,13 +525,10 @@ pub fn plan_mission_capped(
             tolerance: base.tolerance * COARSE_TOLERANCE_FACTOR,
             ..base.clone()
         };
-        // The anytime legs after this one are warm replans, which drop the momentum at a
-        // new schedule; this leg's fine run does as they do. Kept here, the node's start-up
-        // sequence on the paper's scenario stopped at its fourth leg (16.27 kbit/J over its
-        // slots) instead of going on to the sixth or seventh (16.43-16.49).
+        // Its fine run drops the momentum at a new schedule, as the warm legs after it do
+        // (`docs/DESIGN.md`, momentum).
         let fbase = algorithm::RunOptions {
             max_iterations: fine_iterations.min(s.max_iterations),
-            momentum_across_schedules: false,
             ..fine_options(&base)
         };
         let n_models = if s.multi_start { 3 } else { 2 };
