@@ -105,6 +105,40 @@ fn power_cone_cube() {
 }
 
 #[test]
+fn without_iterative_refinement_the_cones_reach_the_same_optimum() {
+    // max ln(1 + 3x) + r/2 - r^3 s.t. ||(x, r)|| <= 1, r >= 0: exponential, power and
+    // second-order cones, what the default design's power, trajectory and joint solves are
+    // made of, solved as they are (no refinement of the KKT solves) and as the baselines'.
+    let mut m = Model::new();
+    let (w, x, t, r) = (m.var(), m.var(), m.var(), m.var());
+    m.le_ln(w, Affine::constant(1.0).plus(x, 3.0));
+    m.pow_cone(t, 1.0, r, 1.0 / 3.0);
+    m.soc(1.0, vec![x.into(), r.into()]);
+    m.nonneg(r);
+    m.maximize(Affine::sum([(w, 1.0), (r, 0.5), (t, -1.0)]));
+    let refined = solver().solve(&m).expect("solves with refinement");
+    let mut plain = Solver::new(SolverSettings {
+        refinement: false,
+        ..SolverSettings::default()
+    });
+    let unrefined = plain.solve(&m).expect("solves without refinement");
+    close(unrefined.objective, refined.objective, 1e-7);
+    for v in [x, r] {
+        close(unrefined.value(v), refined.value(v), 1e-5);
+    }
+    // The optimum itself: on the circle, with the objective's gradient
+    // (3 / (1 + 3x), 1/2 - 3 r^2) along the normal (x, r).
+    let (xs, rs) = (unrefined.value(x), unrefined.value(r));
+    close(xs * xs + rs * rs, 1.0, 1e-6);
+    assert!(rs > 0.1, "r = {rs}: the optimum is inside the cone r >= 0");
+    close(
+        3.0 / (1.0 + 3.0 * xs) * rs,
+        (0.5 - 3.0 * rs * rs) * xs,
+        1e-4,
+    );
+}
+
+#[test]
 fn same_pattern_is_updated_in_place_and_matches_a_fresh_solve() {
     let build = |b: f64, zero_coef: f64| {
         let mut m = Model::new();

@@ -28,6 +28,8 @@ pub struct SolverSettings {
     /// solve time, and the planner judges every step by the model afterwards.
     pub refinement_reltol: f64,
     pub refinement_abstol: f64,
+    /// Whether Clarabel refines each KKT solve at all. Default true.
+    pub refinement: bool,
 }
 
 impl Default for SolverSettings {
@@ -41,6 +43,7 @@ impl Default for SolverSettings {
             verbose: false,
             refinement_reltol: 1e-13,
             refinement_abstol: 1e-12,
+            refinement: true,
         }
     }
 }
@@ -56,6 +59,7 @@ impl SolverSettings {
             verbose: self.verbose,
             iterative_refinement_reltol: self.refinement_reltol,
             iterative_refinement_abstol: self.refinement_abstol,
+            iterative_refinement_enable: self.refinement,
             // In-place data updates need both off (Clarabel's data_updating).
             presolve_enable: false,
             input_sparse_dropzeros: false,

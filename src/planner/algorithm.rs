@@ -59,6 +59,9 @@ pub struct RunOptions {
     /// Whether the joint step's momentum survives a change of schedule (see
     /// [`MOMENTUM_START`]).
     pub momentum_across_schedules: bool,
+    /// Whether the power, trajectory and joint solves refine each KKT solve iteratively
+    /// (see [`REFINEMENT_TOL`]); the schedule LP always does.
+    pub kkt_refinement: bool,
     /// Name of the run in progress reports.
     pub name: String,
 }
@@ -103,6 +106,8 @@ pub struct Solvers {
     pub power: Solver,
     pub trajectory: Solver,
     pub joint: Solver,
+    /// Whether the power, trajectory and joint solves refine their KKT solves.
+    refinement: bool,
 }
 
 /// Duality-gap tolerance of the first conic solves; every step is judged by the model
@@ -111,12 +116,14 @@ pub const GAP_TOL_START: f64 = 1e-4;
 /// Tightest gap tolerance: reached before convergence is declared.
 const GAP_TOL_END: f64 = 1e-8;
 
-/// Iterative-refinement tolerances of the planner's solves: Clarabel's defaults (1e-13,
-/// 1e-12) spend more time refining than factorising, and every step is validated afterwards.
+/// Iterative-refinement tolerances of the solves that refine (`RunOptions::kkt_refinement`,
+/// the schedule LP always): Clarabel's defaults (1e-13, 1e-12) spend more time refining than
+/// factorising, and every step is validated afterwards.
 const REFINEMENT_TOL: f64 = 1e-9;
 
-fn conic_settings(gap: f64) -> SolverSettings {
+fn conic_settings(gap: f64, refinement: bool) -> SolverSettings {
     SolverSettings {
+        refinement,
         tol_gap_abs: gap,
         tol_gap_rel: gap,
         tol_feas: 1e-8,
@@ -127,24 +134,26 @@ fn conic_settings(gap: f64) -> SolverSettings {
 }
 
 impl Solvers {
-    /// Solvers whose conic subproblems start at gap tolerance `gap`.
-    pub fn with_gap(gap: f64) -> Self {
+    /// Solvers whose conic subproblems start at gap tolerance `gap`, with or without
+    /// iterative refinement (the schedule LP's is always on).
+    pub fn new(gap: f64, refinement: bool) -> Self {
         Solvers {
             schedule: Solver::new(SolverSettings {
                 refinement_reltol: REFINEMENT_TOL,
                 refinement_abstol: REFINEMENT_TOL,
                 ..SolverSettings::default()
             }),
-            power: Solver::new(conic_settings(gap)),
-            trajectory: Solver::new(conic_settings(gap)),
-            joint: Solver::new(conic_settings(gap)),
+            power: Solver::new(conic_settings(gap, refinement)),
+            trajectory: Solver::new(conic_settings(gap, refinement)),
+            joint: Solver::new(conic_settings(gap, refinement)),
+            refinement,
         }
     }
 
     /// Sets the gap tolerance of the three conic subproblems.
     fn set_gap(&mut self, gap: f64) {
         for s in [&mut self.power, &mut self.trajectory, &mut self.joint] {
-            s.set_settings(conic_settings(gap));
+            s.set_settings(conic_settings(gap, self.refinement));
         }
     }
 }
@@ -348,7 +357,7 @@ pub fn run(
 ) -> Result<RunResult, PlanError> {
     let s = ctx.scenario;
     let blocks = opts.blocks;
-    let mut sol = Solvers::with_gap(opts.gap_start);
+    let mut sol = Solvers::new(opts.gap_start, opts.kkt_refinement);
     let mut cur = start;
     repair(ctx, &mut cur);
     let mut see = score_obs(ctx, &cur, obs).unwrap_or(f64::NEG_INFINITY);

@@ -618,6 +618,10 @@ fn run_options(s: &Scenario, design: Design) -> algorithm::RunOptions {
         power_steps: algorithm::POWER_STEPS,
         cones: Cones::Exact,
         momentum_across_schedules: false,
+        // The default design's solves skip Clarabel's iterative refinement (`docs/DESIGN.md`,
+        // solver accuracy); plain Algorithm 1 and the fixed-trajectory designs, the baselines
+        // it is measured against, keep it.
+        kkt_refinement: !(design == Design::Proposed && s.joint_step),
         name: String::new(),
     }
 }
