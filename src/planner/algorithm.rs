@@ -106,8 +106,6 @@ pub struct Solvers {
     pub power: Solver,
     pub trajectory: Solver,
     pub joint: Solver,
-    /// Whether the power, trajectory and joint solves refine their KKT solves.
-    refinement: bool,
 }
 
 /// Duality-gap tolerance of the first conic solves; every step is judged by the model
@@ -146,14 +144,14 @@ impl Solvers {
             power: Solver::new(conic_settings(gap, refinement)),
             trajectory: Solver::new(conic_settings(gap, refinement)),
             joint: Solver::new(conic_settings(gap, refinement)),
-            refinement,
         }
     }
 
-    /// Sets the gap tolerance of the three conic subproblems.
+    /// Sets the gap tolerance of the three conic subproblems (their refinement as it was).
     fn set_gap(&mut self, gap: f64) {
         for s in [&mut self.power, &mut self.trajectory, &mut self.joint] {
-            s.set_settings(conic_settings(gap, self.refinement));
+            let refinement = s.settings().refinement;
+            s.set_settings(conic_settings(gap, refinement));
         }
     }
 }
