@@ -205,7 +205,9 @@ fn one_thread_gives_the_same_plan_as_the_default_pool() {
 fn a_coarse_run_climbs_with_the_papers_step_first_then_the_joint_step() {
     use relay_planner::planner::{plan_mission_observed, Mission};
     use relay_planner::profile::Profile;
-    let s = short();
+    // T = 300 s: that run's climb goes on past its paper steps (shorter ones can converge
+    // within them).
+    let s = Scenario::paper();
     let profile = Profile::new();
     plan_mission_observed(
         &s,
@@ -229,7 +231,7 @@ fn a_coarse_run_climbs_with_the_papers_step_first_then_the_joint_step() {
         .map(|p| p.iteration)
         .max()
         .unwrap_or_else(|| panic!("no paper-step-first run in {history:?}"));
-    // The default's only trajectory (P1.3.2) solves are that run's first ten iterations;
+    // The default's only trajectory (P1.3.2) solves are that run's first forty iterations;
     // the rest of its iterations are joint steps.
     let trajectory_solves = profile
         .totals()
@@ -238,11 +240,11 @@ fn a_coarse_run_climbs_with_the_papers_step_first_then_the_joint_step() {
         .map_or(0, |(_, t)| t.count);
     assert_eq!(
         trajectory_solves as u32,
-        iterations.min(10),
+        iterations.min(40),
         "{iterations} iterations"
     );
     assert!(
-        iterations > 10,
+        iterations > 40,
         "the run went on past its paper steps: {iterations}"
     );
 }
@@ -271,6 +273,7 @@ fn a_converged_coarse_climb_is_restarted_from_its_trajectory_and_the_better_fini
     // One per chain (two without `multi_start`), on the coarse grid, capped.
     assert_eq!(restarts.len(), 2, "{restarts:?}");
     let mut climbed_past = 0;
+    let mut betters = Vec::new();
     for run in &restarts {
         let points: Vec<_> = history.iter().filter(|p| p.run == *run).collect();
         assert!(points.iter().all(|p| p.slots < s.slots()), "{run}");
@@ -283,21 +286,25 @@ fn a_converged_coarse_climb_is_restarted_from_its_trajectory_and_the_better_fini
             start != see_at(climb, true) && start < see_at(climb, false),
             "{run}"
         );
-        // The better of the two is what the chain finishes.
+        // The better of the two is what the chain's climb returns.
         let better = if see_at(run, false) > see_at(climb, false) {
             climbed_past += 1;
             *run
         } else {
             climb
         };
-        let fine = format!("fine, from {better}");
-        assert!(
-            history
-                .iter()
-                .any(|p| p.run == fine && p.slots == s.slots()),
-            "no run '{fine}'"
-        );
+        betters.push((better, see_at(better, false)));
     }
+    // Only the best climb is finished to the end; another one's fine run, begun while the
+    // best still climbed, is stopped once it has.
+    let best = betters
+        .iter()
+        .fold(betters[0], |b, &c| if c.1 > b.1 { c } else { b })
+        .0;
+    assert_eq!(out.start, format!("fine, from {best}"), "{betters:?}");
+    assert!(history
+        .iter()
+        .any(|p| p.run == out.start && p.slots == s.slots()));
     // On the paper's scenario a restart climbs past its climb (T = 100 s: 15.50 to 16.43
     // kbit/J on the coarse grid), and the plan is finished from one.
     assert!(climbed_past > 0);

@@ -22,6 +22,7 @@ mod mission;
 mod multilevel;
 pub mod observe;
 mod power;
+mod ranking;
 mod repair;
 mod schedule;
 mod trajectory;
@@ -107,10 +108,10 @@ pub struct PlanOutcome {
     /// Outer iterations of the run that produced the plan (on the mission's grid).
     pub iterations: u32,
     /// The work behind the plan in outer iterations on the mission's grid: iterations times
-    /// slots over N, summed along a chain of runs (coarse, then fine), the longest of the
-    /// chains that ran in parallel. A coarse iteration costs about its share of slots, so
-    /// solve time over this estimates one iteration on the mission's grid, which is what a
-    /// warm replan runs.
+    /// slots over N, summed along the runs that led to it one after the other (of runs in
+    /// parallel, the longest: coarse climbs, then the fine run). A coarse iteration costs
+    /// about its share of slots, so solve time over this estimates one iteration on the
+    /// mission's grid, which is what a warm replan runs.
     pub equivalent_iterations: f64,
     /// SEE (bit/J) after each outer iteration of that run.
     pub history: Vec<f64>,
@@ -253,7 +254,7 @@ const FINE_POWER_STEPS: usize = 1;
 /// ones (T = 450 s: 15.00 instead of 15.14 kbit/J).
 const FINE_CONES: Cones = Cones::Symmetric;
 
-/// The outer iteration of a run that starts near an optimum (a chain's fine run, a warm
+/// The outer iteration of a run that starts near an optimum (a multilevel fine run, a warm
 /// replan) with the joint step: one power step, and the joint step in second-order cones.
 /// Plain Algorithm 1 keeps its own.
 fn near_optimum(base: &algorithm::RunOptions) -> algorithm::RunOptions {
@@ -267,7 +268,7 @@ fn near_optimum(base: &algorithm::RunOptions) -> algorithm::RunOptions {
     }
 }
 
-/// How the fine run of a multilevel chain proceeds: it starts near an optimum, so its
+/// How the fine run of a multilevel plan proceeds: it starts near an optimum, so its
 /// solves start tighter and its outer iteration is [`near_optimum`]'s.
 fn fine_options(base: &algorithm::RunOptions) -> algorithm::RunOptions {
     algorithm::RunOptions {
@@ -277,8 +278,9 @@ fn fine_options(base: &algorithm::RunOptions) -> algorithm::RunOptions {
 }
 
 /// Outer iterations of the paper's trajectory step (P1.3.2) before the joint step takes over,
-/// in the coarse model that starts with it.
-const PAPER_FIRST_ITERATIONS: u32 = 10;
+/// in the coarse model that starts with it: long enough to settle in the basin the paper's
+/// step leads to (`docs/DESIGN.md`, multilevel start).
+const PAPER_FIRST_ITERATIONS: u32 = 40;
 
 /// The coarse models a multilevel plan explores, each on its own thread, with propulsion at
 /// each coarse slot's first velocity (it misjudges the speed dips of turns, yet often finds
@@ -297,8 +299,8 @@ const COARSE_MODELS: [(&str, bool, Step5); 3] = [
 ];
 
 /// The multilevel start (module `multilevel`): for each coarse model, every start runs on the
-/// grid with `f` fine slots per slot, the best is carried to the mission's grid and finished
-/// there; the best finished plan is kept (ties to the earlier model).
+/// grid with `f` fine slots per slot; the best of all is carried to the mission's grid and
+/// finished there.
 fn multilevel_plan(
     ctx: &Context,
     f: usize,
@@ -318,7 +320,7 @@ fn multilevel_plan(
         momentum_across_schedules: base.step == Step5::Joint,
         ..fine_options(base)
     };
-    // The fine-energy chain's coarse iterations cost about twice the others': only with
+    // The fine-energy model's coarse iterations cost about twice the others': only with
     // `multi_start`, the option that trades time for quality.
     let n_models = if ctx.scenario.multi_start { 3 } else { 2 };
     multilevel_runs(
@@ -331,8 +333,12 @@ fn multilevel_plan(
     )
 }
 
-/// The chains of a multilevel plan with the first `n_models` coarse models, their coarse runs
-/// going as `cbase` says and the fine one as `fbase`; the best finished plan is kept.
+/// The multilevel plan with the first `n_models` coarse models, each climbing on its own
+/// thread as `cbase` says; the best climb (ties to the earlier model) is finished on the
+/// mission's grid as `fbase` says, the next one should it fail there. Only the best is
+/// finished to the end: the fine run is most of a plan's time, and the coarse SEE ordered
+/// the finished plans in 36 of the 38 random scenarios with secrecy (`docs/DESIGN.md`,
+/// multilevel start).
 fn multilevel_runs(
     ctx: &Context,
     f: usize,
@@ -351,11 +357,83 @@ fn multilevel_runs(
         options: cbase,
         restart_iterations,
     };
-    let results: Vec<(String, Result<Finished, PlanError>)> = COARSE_MODELS[..n_models]
+    // Each climb is finished on the mission's grid as soon as it has climbed, while the
+    // others may still climb, until one of them outranks it (module `ranking`): the best
+    // climb's fine run then never waits for the others.
+    let ranking = ranking::Ranking::new(n_models);
+    let mut chains: Vec<ChainResult> = COARSE_MODELS[..n_models]
         .par_iter()
-        .map(|&model| (model.0.to_string(), chain(ctx, &coarse, model, fbase, obs)))
+        .enumerate()
+        .map(|(i, &model)| {
+            let climbed = climb(&coarse, model, obs);
+            let see = climbed
+                .as_ref()
+                .map_or(f64::NEG_INFINITY, |c| c.run.see_bits_per_joule);
+            ranking.record(i, see);
+            let fine = match &climbed {
+                Ok(c) if !ranking.outranked(i) => {
+                    let speculative = ranking::Speculative {
+                        inner: obs,
+                        ranking: &ranking,
+                        index: i,
+                    };
+                    Some(finish_on_mission_grid(ctx, f, c, fbase, &speculative))
+                }
+                _ => None,
+            };
+            ChainResult {
+                model: model.0,
+                climbed,
+                fine,
+            }
+        })
         .collect();
-    best_of(results)
+    // The work is the longest climb's, then the fine run's.
+    let climbed_work = chains
+        .iter()
+        .filter_map(|c| c.climbed.as_ref().ok())
+        .map(|c| c.slot_iterations)
+        .fold(0.0, f64::max);
+    let mut errors = Vec::new();
+    let mut ranked = Vec::new();
+    for (i, c) in chains.iter().enumerate() {
+        match &c.climbed {
+            Ok(climbed) => ranked.push((i, climbed.run.see_bits_per_joule)),
+            Err(e) => errors.push(format!("{}: {e}", c.model)),
+        }
+    }
+    // Best first, ties to the earlier model (a stable sort).
+    ranked.sort_by(|a, b| b.1.total_cmp(&a.1));
+    for (i, _) in ranked {
+        let chain = &mut chains[i];
+        let fine = match chain.fine.take() {
+            // No climb outranks it: it ran as a fine run started after every climb would.
+            Some(fine) if !ranking.outranked(i) => fine,
+            // The next climb, should the best fail on the mission's grid: its fine run was
+            // stopped (or never begun) once the best had climbed, so it runs afresh.
+            _ => match &chain.climbed {
+                Ok(climbed) => finish_on_mission_grid(ctx, f, climbed, fbase, obs),
+                Err(_) => continue,
+            },
+        };
+        match fine {
+            Ok(done) => {
+                return Ok(Finished {
+                    slot_iterations: climbed_work + done.slot_iterations,
+                    ..done
+                })
+            }
+            Err(e) => errors.push(format!("fine, from {}: {e}", chain.model)),
+        }
+    }
+    Err(PlanError::NoValidPlan(errors.join("; ")))
+}
+
+/// One coarse model's climb and, unless another climb outranked it first, its fine run.
+struct ChainResult {
+    model: &'static str,
+    climbed: Result<Finished, PlanError>,
+    fine: Option<Result<Finished, PlanError>>,
 }
 
 /// The coarse grid of a multilevel plan and how its runs go.
@@ -369,24 +447,21 @@ struct Coarse<'a> {
     restart_iterations: u32,
 }
 
-/// Outer iterations of a coarse restart, at most (see [`chain`]). It gains most in its first
+/// Outer iterations of a coarse restart, at most (see [`climb`]). It gains most in its first
 /// few (T = 300 s: 16.46 of 16.52 kbit/J after 7), and the mission's grid finishes the job.
 const RESTART_ITERATIONS: u32 = 15;
 
-/// One chain of a multilevel plan: every start on the coarse grid with `model`, the best
-/// restarted once (if it converged) and the better of the two carried to the mission's grid
-/// (`ctx`) and finished there with `fine`.
+/// One coarse model's climb of a multilevel plan: every start on the coarse grid with
+/// `model`, the best restarted once (if it converged) and the better of the two returned.
 ///
 /// The restart keeps the converged trajectory and begins its powers and schedule afresh, as
 /// a start does. A climb can end with slots whose powers are near zero: there the power step,
 /// linearised at that point, and the trajectory, whose rates do not depend on its position
 /// without power, both stand still. From even powers the same trajectory climbs past it
 /// (T = 300 s: 15.95 to 16.52 kbit/J on the coarse grid, 15.40 to 15.94 finished).
-fn chain(
-    ctx: &Context,
+fn climb(
     coarse: &Coarse,
     (model, sampled, step): (&str, bool, Step5),
-    fine: &algorithm::RunOptions,
     obs: &dyn Observer,
 ) -> Result<Finished, PlanError> {
     let f = coarse.factor;
@@ -395,49 +470,55 @@ fn chain(
     let starts = starts_with_step(&cctx, coarse.design, step, obs)?;
     let level = format!("{} s slots, {model}", coarse.scenario.slot_s);
     let climbed = run_starts(&cctx, starts, coarse.options, &level, obs)?;
-    let best = if climbed.run.converged && coarse.restart_iterations > 0 {
-        // The joint step from the first iteration: the paper's step, which holds the powers
-        // while the trajectory moves, would leave the even powers where they are.
-        let restart = Start {
-            name: format!("restart of {}", climbed.name),
-            iterate: Iterate::start(cctx.scenario, climbed.run.iterate.traj.clone()),
-            step: Step5::Joint,
-        };
-        let capped = algorithm::RunOptions {
-            max_iterations: coarse.options.max_iterations.min(coarse.restart_iterations),
-            ..coarse.options.clone()
-        };
-        // (Named after the climb, which carries the level already.)
-        match run_starts(&cctx, vec![restart], &capped, "", obs) {
-            Ok(restarted) => {
-                let slot_iterations = climbed.slot_iterations + restarted.slot_iterations;
-                let better = if restarted.run.see_bits_per_joule > climbed.run.see_bits_per_joule {
-                    restarted
-                } else {
-                    climbed
-                };
-                Finished {
-                    slot_iterations,
-                    ..better
-                }
-            }
-            // A failed restart leaves the climb as it was (its iterations, unknown, are not
-            // counted in the work).
-            Err(_) => climbed,
-        }
-    } else {
-        climbed
+    if !climbed.run.converged || coarse.restart_iterations == 0 {
+        return Ok(climbed);
+    }
+    // The joint step from the first iteration: the paper's step, which holds the powers
+    // while the trajectory moves, would leave the even powers where they are.
+    let restart = Start {
+        name: format!("restart of {}", climbed.name),
+        iterate: Iterate::start(cctx.scenario, climbed.run.iterate.traj.clone()),
+        step: Step5::Joint,
     };
+    let capped = algorithm::RunOptions {
+        max_iterations: coarse.options.max_iterations.min(coarse.restart_iterations),
+        ..coarse.options.clone()
+    };
+    // (Named after the climb, which carries the level already.)
+    Ok(match run_starts(&cctx, vec![restart], &capped, "", obs) {
+        Ok(restarted) => {
+            let slot_iterations = climbed.slot_iterations + restarted.slot_iterations;
+            let better = if restarted.run.see_bits_per_joule > climbed.run.see_bits_per_joule {
+                restarted
+            } else {
+                climbed
+            };
+            Finished {
+                slot_iterations,
+                ..better
+            }
+        }
+        // A failed restart leaves the climb as it was (its iterations, unknown, are not
+        // counted in the work).
+        Err(_) => climbed,
+    })
+}
+
+/// A climb on the grid with `f` fine slots per slot carried to the mission's grid (`ctx`) and
+/// finished there with `fine`.
+fn finish_on_mission_grid(
+    ctx: &Context,
+    f: usize,
+    climbed: &Finished,
+    fine: &algorithm::RunOptions,
+    obs: &dyn Observer,
+) -> Result<Finished, PlanError> {
     let st = Start {
-        name: format!("fine, from {}", best.name),
-        iterate: multilevel::transfer(ctx, &best.run.iterate, f),
+        name: format!("fine, from {}", climbed.name),
+        iterate: multilevel::transfer(ctx, &climbed.run.iterate, f),
         step: fine.step,
     };
-    let done = run_starts(ctx, vec![st], fine, "", obs)?;
-    Ok(Finished {
-        slot_iterations: done.slot_iterations + best.slot_iterations,
-        ..done
-    })
+    run_starts(ctx, vec![st], fine, "", obs)
 }
 
 /// As [`plan_mission_warm`], reporting progress and work to `obs`.
@@ -471,7 +552,7 @@ pub fn plan_mission_observed(
             iterate: Iterate::from_plan(p),
             step: final_step,
         };
-        // A warm start is near an optimum, as a chain's fine run is.
+        // A warm start is near an optimum, as a multilevel fine run is.
         let warm = near_optimum(&base);
         run_starts(&ctx, vec![st], &warm, "", obs)?
     } else if let Some(f) = coarse {
