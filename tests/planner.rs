@@ -250,6 +250,36 @@ fn a_coarse_run_climbs_with_the_papers_step_first_then_the_joint_step() {
 }
 
 #[test]
+fn climbs_not_ranked_by_their_coarse_see_are_all_finished() {
+    use relay_planner::planner::{plan_mission_capped, plan_mission_observed, Mission};
+    use relay_planner::profile::Profile;
+    let fine_runs = |profile: &Profile, slots: usize| -> std::collections::BTreeSet<String> {
+        profile
+            .history()
+            .iter()
+            .filter(|p| p.slots == slots && p.run.starts_with("fine, from "))
+            .map(|p| p.run.clone())
+            .collect()
+    };
+    // `multi_start`'s fine-energy climb scores energy exactly, the others optimistically:
+    // each of the three is finished, and the best finished plan kept.
+    let mut s = short();
+    s.multi_start = true;
+    let m = Mission::from_scenario(&s);
+    let profile = Profile::new();
+    let out = plan_mission_observed(&s, &m, Design::Proposed, None, &profile).expect("plans");
+    let finished = fine_runs(&profile, s.slots());
+    assert_eq!(finished.len(), 3, "{finished:?}");
+    assert!(finished.iter().any(|r| r.contains("fine energy")));
+    assert!(finished.contains(&out.start), "{}", out.start);
+    // The quick plan's finish is only the transfer: both climbs are carried over.
+    let s = short();
+    let quick = Profile::new();
+    plan_mission_capped(&s, &Mission::from_scenario(&s), 3, 0, &quick).expect("plans");
+    assert_eq!(fine_runs(&quick, s.slots()).len(), 2);
+}
+
+#[test]
 fn a_converged_coarse_climb_is_restarted_from_its_trajectory_and_the_better_finished() {
     use relay_planner::planner::{plan_mission_capped, plan_mission_observed, Mission};
     use relay_planner::profile::Profile;

@@ -108,8 +108,8 @@ pub struct PlanOutcome {
     /// Outer iterations of the run that produced the plan (on the mission's grid).
     pub iterations: u32,
     /// The work behind the plan in outer iterations on the mission's grid: iterations times
-    /// slots over N, summed along the runs that led to it one after the other (of runs in
-    /// parallel, the longest: coarse climbs, then the fine run). A coarse iteration costs
+    /// slots over N, summed along the longest path of runs one after the other (the longest
+    /// coarse climb, or the best climb and its fine run after it). A coarse iteration costs
     /// about its share of slots, so solve time over this estimates one iteration on the
     /// mission's grid, which is what a warm replan runs.
     pub equivalent_iterations: f64,
@@ -338,7 +338,10 @@ fn multilevel_plan(
 /// mission's grid as `fbase` says, the next one should it fail there. Only the best is
 /// finished to the end: the fine run is most of a plan's time, and the coarse SEE ordered
 /// the finished plans in 36 of the 38 random scenarios with secrecy (`docs/DESIGN.md`,
-/// multilevel start).
+/// multilevel start). Climbs that score energy differently (`multi_start`'s fine-energy
+/// model) are not ranked by their coarse SEE, nor are climbs whose finish is only the
+/// transfer (`fbase` with no iterations): then every climb is finished and the best
+/// finished plan kept.
 fn multilevel_runs(
     ctx: &Context,
     f: usize,
@@ -357,11 +360,16 @@ fn multilevel_runs(
         options: cbase,
         restart_iterations,
     };
+    let models = &COARSE_MODELS[..n_models];
+    // Without fine iterations (the anytime quick plan) a finish is only the transfer, so
+    // every climb is carried over and judged on the mission's grid.
+    let ranked_by_climb =
+        fbase.max_iterations > 0 && models.iter().all(|&(_, sampled, _)| !sampled);
     // Each climb is finished on the mission's grid as soon as it has climbed, while the
     // others may still climb, until one of them outranks it (module `ranking`): the best
     // climb's fine run then never waits for the others.
     let ranking = ranking::Ranking::new(n_models);
-    let mut chains: Vec<ChainResult> = COARSE_MODELS[..n_models]
+    let mut chains: Vec<ChainResult> = models
         .par_iter()
         .enumerate()
         .map(|(i, &model)| {
@@ -371,6 +379,7 @@ fn multilevel_runs(
                 .map_or(f64::NEG_INFINITY, |c| c.run.see_bits_per_joule);
             ranking.record(i, see);
             let fine = match &climbed {
+                Ok(c) if !ranked_by_climb => Some(finish_on_mission_grid(ctx, f, c, fbase, obs)),
                 Ok(c) if !ranking.outranked(i) => {
                     let speculative = ranking::Speculative {
                         inner: obs,
@@ -388,7 +397,9 @@ fn multilevel_runs(
             }
         })
         .collect();
-    // The work is the longest climb's, then the fine run's.
+    if !ranked_by_climb {
+        return best_of(chains.into_iter().map(ChainResult::finished).collect());
+    }
     let climbed_work = chains
         .iter()
         .filter_map(|c| c.climbed.as_ref().ok())
@@ -402,24 +413,30 @@ fn multilevel_runs(
             Err(e) => errors.push(format!("{}: {e}", c.model)),
         }
     }
-    // Best first, ties to the earlier model (a stable sort).
+    // Best first, ties to the earlier model (a stable sort, in `Ranking`'s order).
     ranked.sort_by(|a, b| b.1.total_cmp(&a.1));
     for (i, _) in ranked {
         let chain = &mut chains[i];
-        let fine = match chain.fine.take() {
-            // No climb outranks it: it ran as a fine run started after every climb would.
-            Some(fine) if !ranking.outranked(i) => fine,
-            // The next climb, should the best fail on the mission's grid: its fine run was
-            // stopped (or never begun) once the best had climbed, so it runs afresh.
-            _ => match &chain.climbed {
-                Ok(climbed) => finish_on_mission_grid(ctx, f, climbed, fbase, obs),
-                Err(_) => continue,
-            },
+        let Ok(climbed) = &chain.climbed else {
+            continue;
+        };
+        // The work: the longest climb, or this climb and its fine run after it, whichever
+        // is longer (they ran side by side); a fine run begun after every climb follows
+        // the longest.
+        let (fine, after) = match chain.fine.take() {
+            // No climb outranks it: it ran as a fine run begun after every climb would.
+            Some(fine) if !ranking.outranked(i) => (fine, climbed.slot_iterations),
+            // The next climb, should the best fail on the mission's grid: its fine run,
+            // if it began, may have been stopped, so it runs afresh.
+            _ => (
+                finish_on_mission_grid(ctx, f, climbed, fbase, obs),
+                climbed_work,
+            ),
         };
         match fine {
             Ok(done) => {
                 return Ok(Finished {
-                    slot_iterations: climbed_work + done.slot_iterations,
+                    slot_iterations: climbed_work.max(after + done.slot_iterations),
                     ..done
                 })
             }
@@ -434,6 +451,23 @@ struct ChainResult {
     model: &'static str,
     climbed: Result<Finished, PlanError>,
     fine: Option<Result<Finished, PlanError>>,
+}
+
+impl ChainResult {
+    /// The chain's finished plan, its work the climb's and the fine run's, one after the
+    /// other (for [`best_of`]).
+    fn finished(self) -> (String, Result<Finished, PlanError>) {
+        let done = self.climbed.and_then(|climbed| {
+            let fine = self
+                .fine
+                .unwrap_or_else(|| Err(PlanError::NoValidPlan("not finished".into())))?;
+            Ok(Finished {
+                slot_iterations: climbed.slot_iterations + fine.slot_iterations,
+                ..fine
+            })
+        });
+        (self.model.to_string(), done)
+    }
 }
 
 /// The coarse grid of a multilevel plan and how its runs go.

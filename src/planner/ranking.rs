@@ -41,9 +41,10 @@ impl Ranking {
             let Some(mine) = see[i] else {
                 return false;
             };
-            see.iter()
-                .enumerate()
-                .any(|(j, s)| j != i && s.is_some_and(|s| s > mine || (s == mine && j < i)))
+            // `total_cmp`, as the final ranking sorts (+0 above -0).
+            see.iter().enumerate().any(|(j, s)| {
+                j != i && s.is_some_and(|s| s.total_cmp(&mine).then(i.cmp(&j)).is_gt())
+            })
         })
     }
 }
@@ -88,8 +89,17 @@ mod tests {
         r.record(0, f64::NEG_INFINITY);
         assert!(!r.outranked(1), "a failed climb outranks nothing");
         assert!(r.outranked(0));
-        r.record(2, 11.0);
-        assert!(r.outranked(1) && !r.outranked(2));
+        let higher_later = Ranking::new(2);
+        higher_later.record(0, 10.0);
+        higher_later.record(1, 11.0);
+        assert!(higher_later.outranked(0) && !higher_later.outranked(1));
+        let signed_zeros = Ranking::new(2);
+        signed_zeros.record(0, -0.0);
+        signed_zeros.record(1, 0.0);
+        assert!(
+            signed_zeros.outranked(0) && !signed_zeros.outranked(1),
+            "as total_cmp"
+        );
     }
 
     #[test]
