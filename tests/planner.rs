@@ -250,33 +250,49 @@ fn a_coarse_run_climbs_with_the_papers_step_first_then_the_joint_step() {
 }
 
 #[test]
-fn climbs_not_ranked_by_their_coarse_see_are_all_finished() {
+fn every_climb_is_finished_on_the_mission_grid_and_the_best_ranked_kept() {
+    use relay_planner::planner::RANKED_AFTER_ITERATIONS;
     use relay_planner::planner::{plan_mission_capped, plan_mission_observed, Mission};
     use relay_planner::profile::Profile;
-    let fine_runs = |profile: &Profile, slots: usize| -> std::collections::BTreeSet<String> {
-        profile
-            .history()
-            .iter()
-            .filter(|p| p.slots == slots && p.run.starts_with("fine, from "))
-            .map(|p| p.run.clone())
-            .collect()
+    // Each fine run's rank: its SEE after the ranked iteration, or at its end if sooner.
+    let ranks = |profile: &Profile, slots: usize| -> std::collections::BTreeMap<String, f64> {
+        let mut ranks = std::collections::BTreeMap::new();
+        for p in profile.history() {
+            let fine = p.slots == slots && p.run.starts_with("fine, from ");
+            if fine && p.iteration <= RANKED_AFTER_ITERATIONS {
+                ranks.insert(p.run.clone(), p.see_bits_per_joule);
+            }
+        }
+        ranks
     };
-    // `multi_start`'s fine-energy climb scores energy exactly, the others optimistically:
-    // each of the three is finished, and the best finished plan kept.
+    let best = |ranks: &std::collections::BTreeMap<String, f64>| {
+        ranks
+            .iter()
+            .fold(None::<(&String, f64)>, |b, (r, &v)| match b {
+                Some((_, bv)) if bv >= v => b,
+                _ => Some((r, v)),
+            })
+            .map(|(r, _)| r.clone())
+    };
+    // `multi_start`'s three climbs (the fine-energy one, which scores energy exactly on the
+    // coarse grid, among them) are each finished and ranked on the mission's grid.
     let mut s = short();
     s.multi_start = true;
     let m = Mission::from_scenario(&s);
     let profile = Profile::new();
     let out = plan_mission_observed(&s, &m, Design::Proposed, None, &profile).expect("plans");
-    let finished = fine_runs(&profile, s.slots());
-    assert_eq!(finished.len(), 3, "{finished:?}");
-    assert!(finished.iter().any(|r| r.contains("fine energy")));
-    assert!(finished.contains(&out.start), "{}", out.start);
-    // The quick plan's finish is only the transfer: both climbs are carried over.
+    let ranked = ranks(&profile, s.slots());
+    assert_eq!(ranked.len(), 3, "{ranked:?}");
+    assert!(ranked.keys().any(|r| r.contains("fine energy")));
+    assert_eq!(best(&ranked), Some(out.start.clone()), "{ranked:?}");
+    // The quick plan's finish is only the transfer: both climbs are carried over and
+    // ranked there.
     let s = short();
     let quick = Profile::new();
-    plan_mission_capped(&s, &Mission::from_scenario(&s), 3, 0, &quick).expect("plans");
-    assert_eq!(fine_runs(&quick, s.slots()).len(), 2);
+    let out = plan_mission_capped(&s, &Mission::from_scenario(&s), 3, 0, &quick).expect("plans");
+    let ranked = ranks(&quick, s.slots());
+    assert_eq!(ranked.len(), 2, "{ranked:?}");
+    assert_eq!(best(&ranked), Some(out.start.clone()), "{ranked:?}");
 }
 
 #[test]
@@ -323,18 +339,32 @@ fn a_converged_coarse_climb_is_restarted_from_its_trajectory_and_the_better_fini
         } else {
             climb
         };
-        betters.push((better, see_at(better, false)));
+        betters.push(better);
     }
-    // Only the best climb is finished to the end; another one's fine run, begun while the
-    // best still climbed, is stopped once it has.
-    let best = betters
-        .iter()
-        .fold(betters[0], |b, &c| if c.1 > b.1 { c } else { b })
-        .0;
-    assert_eq!(out.start, format!("fine, from {best}"), "{betters:?}");
-    assert!(history
-        .iter()
-        .any(|p| p.run == out.start && p.slots == s.slots()));
+    // Each chain's better climb is finished on the mission's grid, and ranked by its SEE
+    // after a few fine iterations; the plan is the fine run of the higher (a stopped fine
+    // run may go on a little past its rank).
+    let ranked_after = relay_planner::planner::RANKED_AFTER_ITERATIONS;
+    let rank = |run: &str| {
+        history
+            .iter()
+            .rfind(|p| p.run == run && p.slots == s.slots() && p.iteration <= ranked_after)
+            .unwrap_or_else(|| panic!("no fine run '{run}'"))
+            .see_bits_per_joule
+    };
+    let fine: Vec<String> = betters.iter().map(|b| format!("fine, from {b}")).collect();
+    let best = if rank(&fine[1]) > rank(&fine[0]) {
+        &fine[1]
+    } else {
+        &fine[0]
+    };
+    assert_eq!(&out.start, best, "{fine:?}");
+    // The plan's fine run went on to its end.
+    assert_eq!(
+        out.history.last().copied(),
+        Some(see_at(best, false)),
+        "the plan is its fine run's last iterate"
+    );
     // On the paper's scenario a restart climbs past its climb (T = 100 s: 15.50 to 16.43
     // kbit/J on the coarse grid), and the plan is finished from one.
     assert!(climbed_past > 0);

@@ -37,6 +37,7 @@ use cones::Cones;
 pub use context::{Iterate, Trajectory};
 pub use mission::{Mission, Units};
 pub use observe::{Observer, Silent};
+pub use ranking::RANKED_AFTER_ITERATIONS;
 
 use crate::conic::ConicError;
 use crate::model::{evaluate, validate::validate_with, Evaluation, Plan, Scenario};
@@ -108,8 +109,8 @@ pub struct PlanOutcome {
     /// Outer iterations of the run that produced the plan (on the mission's grid).
     pub iterations: u32,
     /// The work behind the plan in outer iterations on the mission's grid: iterations times
-    /// slots over N, summed along the longest path of runs one after the other (the longest
-    /// coarse climb, or the best climb and its fine run after it). A coarse iteration costs
+    /// slots over N, summed along the longest path of runs one after the other (of the
+    /// climbs that ran side by side, each with its fine run, the longest). A coarse iteration costs
     /// about its share of slots, so solve time over this estimates one iteration on the
     /// mission's grid, which is what a warm replan runs.
     pub equivalent_iterations: f64,
@@ -334,14 +335,11 @@ fn multilevel_plan(
 }
 
 /// The multilevel plan with the first `n_models` coarse models, each climbing on its own
-/// thread as `cbase` says; the best climb (ties to the earlier model) is finished on the
-/// mission's grid as `fbase` says, the next one should it fail there. Only the best is
-/// finished to the end: the fine run is most of a plan's time, and the coarse SEE ordered
-/// the finished plans in 36 of the 38 random scenarios with secrecy (`docs/DESIGN.md`,
-/// multilevel start). Climbs that score energy differently (`multi_start`'s fine-energy
-/// model) are not ranked by their coarse SEE, nor are climbs whose finish is only the
-/// transfer (`fbase` with no iterations): then every climb is finished and the best
-/// finished plan kept.
+/// thread as `cbase` says and then finished on the mission's grid as `fbase` says. Only the
+/// best climb is finished to the end: the one whose fine run ranks highest after a few
+/// iterations, or at its end if it ends sooner (module `ranking`; ties to the earlier
+/// model); the next one is finished should it fail. A finish that is only the transfer
+/// (`fbase` with no iterations, the anytime quick plan) is ranked at its start.
 fn multilevel_runs(
     ctx: &Context,
     f: usize,
@@ -361,113 +359,36 @@ fn multilevel_runs(
         restart_iterations,
     };
     let models = &COARSE_MODELS[..n_models];
-    // Without fine iterations (the anytime quick plan) a finish is only the transfer, so
-    // every climb is carried over and judged on the mission's grid.
-    let ranked_by_climb =
-        fbase.max_iterations > 0 && models.iter().all(|&(_, sampled, _)| !sampled);
     // Each climb is finished on the mission's grid as soon as it has climbed, while the
-    // others may still climb, until one of them outranks it (module `ranking`): the best
-    // climb's fine run then never waits for the others.
+    // others may still run, until one of them outranks it: the best climb's fine run never
+    // waits for the others.
     let ranking = ranking::Ranking::new(n_models);
-    let mut chains: Vec<ChainResult> = models
+    let chains: Vec<(&str, Result<ranking::Chain, PlanError>)> = models
         .par_iter()
         .enumerate()
         .map(|(i, &model)| {
-            let climbed = climb(&coarse, model, obs);
-            let see = climbed
+            let chain = climb(&coarse, model, obs).map(|climbed| {
+                let speculative = ranking::Speculative {
+                    inner: obs,
+                    ranking: &ranking,
+                    index: i,
+                };
+                let fine = finish_on_mission_grid(ctx, f, &climbed, fbase, &speculative);
+                ranking::Chain { climbed, fine }
+            });
+            // Ranked at its end, if not before (a failed climb or fine run last).
+            let end = chain
                 .as_ref()
-                .map_or(f64::NEG_INFINITY, |c| c.run.see_bits_per_joule);
-            ranking.record(i, see);
-            let fine = match &climbed {
-                Ok(c) if !ranked_by_climb => Some(finish_on_mission_grid(ctx, f, c, fbase, obs)),
-                Ok(c) if !ranking.outranked(i) => {
-                    let speculative = ranking::Speculative {
-                        inner: obs,
-                        ranking: &ranking,
-                        index: i,
-                    };
-                    Some(finish_on_mission_grid(ctx, f, c, fbase, &speculative))
-                }
-                _ => None,
-            };
-            ChainResult {
-                model: model.0,
-                climbed,
-                fine,
-            }
+                .ok()
+                .and_then(|c| c.fine.as_ref().ok())
+                .map_or(f64::NEG_INFINITY, |d| d.run.see_bits_per_joule);
+            ranking.record(i, end);
+            (model.0, chain)
         })
         .collect();
-    if !ranked_by_climb {
-        return best_of(chains.into_iter().map(ChainResult::finished).collect());
-    }
-    let climbed_work = chains
-        .iter()
-        .filter_map(|c| c.climbed.as_ref().ok())
-        .map(|c| c.slot_iterations)
-        .fold(0.0, f64::max);
-    let mut errors = Vec::new();
-    let mut ranked = Vec::new();
-    for (i, c) in chains.iter().enumerate() {
-        match &c.climbed {
-            Ok(climbed) => ranked.push((i, climbed.run.see_bits_per_joule)),
-            Err(e) => errors.push(format!("{}: {e}", c.model)),
-        }
-    }
-    // Best first, ties to the earlier model (a stable sort, in `Ranking`'s order).
-    ranked.sort_by(|a, b| b.1.total_cmp(&a.1));
-    for (i, _) in ranked {
-        let chain = &mut chains[i];
-        let Ok(climbed) = &chain.climbed else {
-            continue;
-        };
-        // The work: the longest climb, or this climb and its fine run after it, whichever
-        // is longer (they ran side by side); a fine run begun after every climb follows
-        // the longest.
-        let (fine, after) = match chain.fine.take() {
-            // No climb outranks it: it ran as a fine run begun after every climb would.
-            Some(fine) if !ranking.outranked(i) => (fine, climbed.slot_iterations),
-            // The next climb, should the best fail on the mission's grid: its fine run,
-            // if it began, may have been stopped, so it runs afresh.
-            _ => (
-                finish_on_mission_grid(ctx, f, climbed, fbase, obs),
-                climbed_work,
-            ),
-        };
-        match fine {
-            Ok(done) => {
-                return Ok(Finished {
-                    slot_iterations: climbed_work.max(after + done.slot_iterations),
-                    ..done
-                })
-            }
-            Err(e) => errors.push(format!("fine, from {}: {e}", chain.model)),
-        }
-    }
-    Err(PlanError::NoValidPlan(errors.join("; ")))
-}
-
-/// One coarse model's climb and, unless another climb outranked it first, its fine run.
-struct ChainResult {
-    model: &'static str,
-    climbed: Result<Finished, PlanError>,
-    fine: Option<Result<Finished, PlanError>>,
-}
-
-impl ChainResult {
-    /// The chain's finished plan, its work the climb's and the fine run's, one after the
-    /// other (for [`best_of`]).
-    fn finished(self) -> (String, Result<Finished, PlanError>) {
-        let done = self.climbed.and_then(|climbed| {
-            let fine = self
-                .fine
-                .unwrap_or_else(|| Err(PlanError::NoValidPlan("not finished".into())))?;
-            Ok(Finished {
-                slot_iterations: climbed.slot_iterations + fine.slot_iterations,
-                ..fine
-            })
-        });
-        (self.model.to_string(), done)
-    }
+    ranking::best_finished(chains, &ranking, |climbed| {
+        finish_on_mission_grid(ctx, f, climbed, fbase, obs)
+    })
 }
 
 /// The coarse grid of a multilevel plan and how its runs go.

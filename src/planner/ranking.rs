@@ -1,22 +1,32 @@
-//! The ranking of a multilevel plan's coarse climbs while they run, so that a climb that
-//! finishes early can be finished on the mission's grid at once, on its own thread, and be
+//! The ranking of a multilevel plan's climbs while they are finished side by side, so that
+//! each climb's fine run can begin as soon as it has climbed, on its own thread, and be
 //! stopped as soon as another climb outranks it.
 //!
-//! Only the best climb's fine run is kept, and no climb outranks the best, so that run is
-//! never stopped by the ranking: the plan is the one a fine run started after all climbs
-//! would give, whichever thread finishes first. A stopped run is discarded.
+//! A climb is ranked by its fine run's SEE after [`RANKED_AFTER_ITERATIONS`] outer iterations on the
+//! mission's grid (or at the end of that run, if it ends sooner): the coarse SEE misjudges
+//! the speed dips of turns, and a few fine iterations judge them exactly. Only the best
+//! climb's fine run is kept, and no climb outranks the best, so that run is never stopped by
+//! the ranking: the plan is the one the best climb's fine run gives, whichever thread
+//! finishes first. A stopped run is discarded.
 
 use std::sync::Mutex;
 
 use super::observe::{Observer, Progress, SolveStats, Work};
+use super::{Finished, PlanError};
 
-/// Each climb's SEE once it has climbed (`NEG_INFINITY` for a failed climb), by model index.
+/// Fine iterations after which a climb is ranked. Over the random scenarios with secrecy
+/// (`bench/scenarios`, each climb finished to the end), the SEE after 7 to 12 iterations
+/// ordered the finished plans of all 38 as their final SEE does; after 5, 6 or 15 and more
+/// it missed one or two, and the coarse SEE two (`docs/DESIGN.md`, multilevel start).
+pub const RANKED_AFTER_ITERATIONS: u32 = 10;
+
+/// Each climb's rank (`NEG_INFINITY` for a failed climb or fine run), by model index.
 pub struct Ranking {
     see: Mutex<Vec<Option<f64>>>,
 }
 
 impl Ranking {
-    /// A ranking of `climbs` climbs, none finished.
+    /// A ranking of `climbs` climbs, none ranked.
     pub fn new(climbs: usize) -> Self {
         Ranking {
             see: Mutex::new(vec![None; climbs]),
@@ -29,13 +39,21 @@ impl Ranking {
         f(&mut see)
     }
 
-    /// Climb `i` has climbed to `see_bits_per_joule`.
+    /// Climb `i` ranks at `see_bits_per_joule`, unless it is ranked already (a fine run that
+    /// went on past [`RANKED_AFTER_ITERATIONS`] keeps the rank it had there).
     pub fn record(&self, i: usize, see_bits_per_joule: f64) {
-        self.with(|see| see[i] = Some(see_bits_per_joule));
+        self.with(|see| {
+            see[i].get_or_insert(see_bits_per_joule);
+        });
     }
 
-    /// Whether a climb other than `i` has finished higher than climb `i` (or as high, and is
-    /// the earlier model): then `i` cannot be the best. False while `i` is unfinished.
+    /// Climb `i`'s rank, if it has one.
+    pub fn rank(&self, i: usize) -> Option<f64> {
+        self.with(|see| see[i])
+    }
+
+    /// Whether a climb other than `i` ranks higher than climb `i` (or as high, and is the
+    /// earlier model): then `i` cannot be the best. False while `i` is unranked.
     pub fn outranked(&self, i: usize) -> bool {
         self.with(|see| {
             let Some(mine) = see[i] else {
@@ -49,8 +67,9 @@ impl Ranking {
     }
 }
 
-/// The observer of climb `index`'s fine run while the others may still climb: `inner` sees
-/// everything, and a stop is asked for when `inner` asks or another climb outranks this one.
+/// The observer of climb `index`'s fine run while the others may still run: `inner` sees
+/// everything; the climb is ranked at its [`RANKED_AFTER_ITERATIONS`]-th outer iteration; a stop is
+/// asked for when `inner` asks or another climb outranks this one.
 pub struct Speculative<'a> {
     pub inner: &'a dyn Observer,
     pub ranking: &'a Ranking,
@@ -65,11 +84,73 @@ impl Observer for Speculative<'_> {
         self.inner.end(work, solve);
     }
     fn progress(&self, p: &Progress<'_>) {
+        if p.iteration == RANKED_AFTER_ITERATIONS {
+            self.ranking.record(self.index, p.see_bits_per_joule);
+        }
         self.inner.progress(p);
     }
     fn stop_requested(&self) -> bool {
         self.inner.stop_requested() || self.ranking.outranked(self.index)
     }
+}
+
+/// One climb and its fine run on the mission's grid (perhaps stopped once outranked).
+pub struct Chain {
+    pub climbed: Finished,
+    pub fine: Result<Finished, PlanError>,
+}
+
+impl Chain {
+    /// The work of the climb and the fine run, one after the other.
+    fn slot_iterations(&self) -> f64 {
+        self.climbed.slot_iterations + self.fine.as_ref().map_or(0.0, |d| d.slot_iterations)
+    }
+}
+
+/// The plan of the chains (by model name) that ran side by side, ranked by `ranking`: the
+/// best climb's fine run or, should it have failed, the next climb finished afresh by
+/// `refinish` (its own fine run may have been stopped). The work is the longest path of the
+/// runs side by side, and a fresh finish after them.
+pub fn best_finished(
+    chains: Vec<(&str, Result<Chain, PlanError>)>,
+    ranking: &Ranking,
+    refinish: impl Fn(&Finished) -> Result<Finished, PlanError>,
+) -> Result<Finished, PlanError> {
+    let work = chains
+        .iter()
+        .filter_map(|(_, c)| c.as_ref().ok())
+        .map(Chain::slot_iterations)
+        .fold(0.0, f64::max);
+    let mut errors = Vec::new();
+    let mut order = Vec::new();
+    for (i, (model, chain)) in chains.into_iter().enumerate() {
+        match chain {
+            Ok(chain) => order.push((i, model, chain)),
+            Err(e) => errors.push(format!("{model}: {e}")),
+        }
+    }
+    // Best first, ties to the earlier model (a stable sort, in `outranked`'s order).
+    let rank = |i: usize| ranking.rank(i).unwrap_or(f64::NEG_INFINITY);
+    order.sort_by(|a, b| rank(b.0).total_cmp(&rank(a.0)));
+    for (i, model, chain) in order {
+        let (fine, before) = if ranking.outranked(i) {
+            (refinish(&chain.climbed), work)
+        } else {
+            // No climb outranks it: its fine run was never stopped by the ranking, and its
+            // path is among those `work` spans.
+            (chain.fine, 0.0)
+        };
+        match fine {
+            Ok(done) => {
+                return Ok(Finished {
+                    slot_iterations: work.max(before + done.slot_iterations),
+                    ..done
+                })
+            }
+            Err(e) => errors.push(format!("fine, from {model}: {e}")),
+        }
+    }
+    Err(PlanError::NoValidPlan(errors.join("; ")))
 }
 
 #[cfg(test)]
@@ -78,10 +159,12 @@ mod tests {
     use crate::planner::observe::Silent;
 
     #[test]
-    fn a_climb_is_outranked_only_by_a_finished_higher_or_earlier_equal_one() {
+    fn a_climb_is_outranked_only_by_a_higher_or_earlier_equal_rank() {
         let r = Ranking::new(3);
-        assert!(!r.outranked(1), "unfinished");
+        assert!(!r.outranked(1), "unranked");
         r.record(1, 10.0);
+        r.record(1, 1.0);
+        assert_eq!(r.rank(1), Some(10.0), "the first rank stays");
         assert!(!r.outranked(1), "the others still climb");
         r.record(2, 10.0);
         assert!(r.outranked(2), "a tie goes to the earlier model");
@@ -121,5 +204,103 @@ mod tests {
         assert!(spec(&Stop).stop_requested());
         r.record(0, 6.0);
         assert!(spec(&Silent).stop_requested());
+    }
+
+    #[test]
+    fn a_fine_run_is_ranked_at_its_ranked_iteration() {
+        let r = Ranking::new(2);
+        let spec = Speculative {
+            inner: &Silent,
+            ranking: &r,
+            index: 1,
+        };
+        let at = |iteration, see| Progress {
+            run: "fine",
+            slots: 10,
+            iteration,
+            see_bits_per_joule: see,
+        };
+        spec.progress(&at(RANKED_AFTER_ITERATIONS - 1, 1.0));
+        assert_eq!(r.rank(1), None);
+        spec.progress(&at(RANKED_AFTER_ITERATIONS, 2.0));
+        spec.progress(&at(RANKED_AFTER_ITERATIONS + 1, 3.0));
+        assert_eq!(r.rank(1), Some(2.0));
+    }
+
+    fn finished(name: &str, see: f64, slot_iterations: f64) -> Finished {
+        use crate::planner::{algorithm::RunResult, Iterate, Trajectory};
+        let empty = Iterate {
+            traj: Trajectory {
+                q: vec![],
+                v: vec![],
+                a: vec![],
+            },
+            ps_w: vec![],
+            pr_w: vec![],
+            lambda: vec![],
+        };
+        Finished {
+            name: name.into(),
+            run: RunResult {
+                iterate: empty,
+                see_bits_per_joule: see,
+                history: vec![see],
+                iterations: 1,
+                converged: true,
+            },
+            slot_iterations,
+        }
+    }
+
+    fn chain(model: &str, fine: Result<Finished, PlanError>) -> Result<Chain, PlanError> {
+        Ok(Chain {
+            climbed: finished(model, 20.0, 100.0),
+            fine,
+        })
+    }
+
+    fn failed() -> PlanError {
+        PlanError::NoValidPlan("failed".into())
+    }
+
+    #[test]
+    fn the_best_ranked_fine_run_is_the_plan_and_the_next_climb_is_finished_if_it_failed() {
+        // Ranked best, and finished: its own fine run, not run again; the work is the
+        // longest path (the other chain's 100 + 300).
+        let r = Ranking::new(3);
+        r.record(0, 5.0);
+        r.record(1, 7.0);
+        r.record(2, f64::NEG_INFINITY);
+        let chains = vec![
+            ("a", chain("a", Ok(finished("fine a", 5.5, 300.0)))),
+            ("b", chain("b", Ok(finished("fine b", 7.5, 200.0)))),
+            ("c", Err(failed())),
+        ];
+        let refinish = |_: &Finished| -> Result<Finished, PlanError> { panic!("not needed") };
+        let plan = best_finished(chains, &r, refinish).expect("a plan");
+        assert_eq!(plan.name, "fine b");
+        assert_eq!(plan.slot_iterations, 400.0);
+        // The best climb's fine run failed after it was ranked: the next climb, whose own
+        // fine run may have been stopped, is finished afresh after the others.
+        let chains = vec![
+            ("a", chain("a", Ok(finished("stopped a", 5.1, 300.0)))),
+            ("b", chain("b", Err(failed()))),
+        ];
+        let refinish = |c: &Finished| Ok(finished(&format!("afresh {}", c.name), 5.5, 50.0));
+        let plan = best_finished(chains, &r, refinish).expect("a plan");
+        assert_eq!(plan.name, "afresh a");
+        assert_eq!(plan.slot_iterations, 450.0);
+        // Nothing finishes: every failure is named.
+        let chains = vec![
+            ("a", chain("a", Err(failed()))),
+            ("b", chain("b", Err(failed()))),
+            ("c", Err(failed())),
+        ];
+        let Err(PlanError::NoValidPlan(why)) = best_finished(chains, &r, |_| Err(failed())) else {
+            panic!("no plan expected");
+        };
+        for part in ["fine, from b", "fine, from a", "c: "] {
+            assert!(why.contains(part), "{why}");
+        }
     }
 }
