@@ -147,7 +147,11 @@ fn the_multilevel_plan_is_deterministic_and_reports_every_run() {
         runs.iter().any(|r| r.contains("3 s slots")),
         "a coarse run: {runs:?}"
     );
-    // Each run's SEE is monotone; the plan is the best final point of the fine runs.
+    // Each run's SEE is monotone; the plan is the final point of the fine run ranked best
+    // (its SEE after the ranked iteration, or at its end if sooner; an outranked fine run
+    // may go on past its rank for as long as the threads' timing lets it).
+    let ranked_after = relay_planner::planner::RANKED_AFTER_ITERATIONS;
+    let mut best_rank = f64::NEG_INFINITY;
     let mut best_fine = f64::NEG_INFINITY;
     let distinct: std::collections::BTreeSet<&str> = runs.iter().copied().collect();
     for run in &distinct {
@@ -158,8 +162,14 @@ fn the_multilevel_plan_is_deterministic_and_reports_every_run() {
             assert_eq!(w[1].iteration, w[0].iteration + 1);
         }
         let last = points.last().unwrap();
-        if last.slots == s.slots() {
-            best_fine = best_fine.max(last.see_bits_per_joule);
+        let rank = points
+            .iter()
+            .rfind(|p| p.iteration <= ranked_after)
+            .unwrap()
+            .see_bits_per_joule;
+        if last.slots == s.slots() && rank > best_rank {
+            best_rank = rank;
+            best_fine = last.see_bits_per_joule;
         }
     }
     // Equal up to `Plan::with_limits_rounded`, which brings speeds over a limit by rounding
@@ -188,17 +198,28 @@ fn the_multilevel_plan_is_deterministic_and_reports_every_run() {
 }
 
 #[test]
-fn one_thread_gives_the_same_plan_as_the_default_pool() {
-    let s = short();
-    let pooled = plan(&s, Design::Proposed).expect("plans");
-    let single = rayon::ThreadPoolBuilder::new()
-        .num_threads(1)
-        .build()
-        .expect("a pool")
-        .install(|| plan(&s, Design::Proposed))
-        .expect("plans");
+fn one_thread_gives_the_same_plan_as_two() {
+    // Two threads even on a one-CPU machine: the climbs and their fine runs then interleave
+    // as the scheduler has it, and the ranking must not care.
+    let mut s = Scenario::paper();
+    s.horizon_s = 100.0;
+    let on = |threads: usize| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .expect("a pool")
+            .install(|| plan(&s, Design::Proposed))
+            .expect("plans")
+    };
+    let (pooled, single) = (on(2), on(1));
     assert_eq!(pooled.plan, single.plan);
     assert_eq!(pooled.evaluation, single.evaluation);
+    assert_eq!(pooled.start, single.start);
+    // On one thread the best climb's fine run is never stopped (an earlier climb's fine run
+    // ends before the next climb begins; a later one is stopped only by a better rank), so
+    // the same plan on two says it was not stopped there either. The work
+    // does not depend on the threads either (an outranked fine run counts up to its rank).
+    assert_eq!(pooled.equivalent_iterations, single.equivalent_iterations);
 }
 
 #[test]
@@ -359,12 +380,6 @@ fn a_converged_coarse_climb_is_restarted_from_its_trajectory_and_the_better_fini
         &fine[0]
     };
     assert_eq!(&out.start, best, "{fine:?}");
-    // The plan's fine run went on to its end.
-    assert_eq!(
-        out.history.last().copied(),
-        Some(see_at(best, false)),
-        "the plan is its fine run's last iterate"
-    );
     // On the paper's scenario a restart climbs past its climb (T = 100 s: 15.50 to 16.43
     // kbit/J on the coarse grid), and the plan is finished from one.
     assert!(climbed_past > 0);

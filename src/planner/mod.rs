@@ -110,9 +110,10 @@ pub struct PlanOutcome {
     pub iterations: u32,
     /// The work behind the plan in outer iterations on the mission's grid: iterations times
     /// slots over N, summed along the longest path of runs one after the other (of the
-    /// climbs that ran side by side, each with its fine run, the longest). A coarse iteration costs
-    /// about its share of slots, so solve time over this estimates one iteration on the
-    /// mission's grid, which is what a warm replan runs.
+    /// climbs that ran side by side, each with its fine run, an outranked one's up to its
+    /// rank, the longest). A coarse iteration costs about its share of slots, so solve time
+    /// over this estimates one iteration on the mission's grid, which is what a warm replan
+    /// runs. It does not depend on the threads' timing.
     pub equivalent_iterations: f64,
     /// SEE (bit/J) after each outer iteration of that run.
     pub history: Vec<f64>,
@@ -300,8 +301,8 @@ const COARSE_MODELS: [(&str, bool, Step5); 3] = [
 ];
 
 /// The multilevel start (module `multilevel`): for each coarse model, every start runs on the
-/// grid with `f` fine slots per slot; the best of all is carried to the mission's grid and
-/// finished there.
+/// grid with `f` fine slots per slot; each model's best is carried to the mission's grid and
+/// finished there, the best of those to the end.
 fn multilevel_plan(
     ctx: &Context,
     f: usize,
@@ -336,7 +337,8 @@ fn multilevel_plan(
 
 /// The multilevel plan with the first `n_models` coarse models, each climbing on its own
 /// thread as `cbase` says and then finished on the mission's grid as `fbase` says. Only the
-/// best climb is finished to the end: the one whose fine run ranks highest after a few
+/// best climb is sure to be finished to the end (on one thread an earlier climb's fine run
+/// also is, before the next is ranked): the one whose fine run ranks highest after a few
 /// iterations, or at its end if it ends sooner (module `ranking`; ties to the earlier
 /// model); the next one is finished should it fail. A finish that is only the transfer
 /// (`fbase` with no iterations, the anytime quick plan) is ranked at its start.
@@ -479,8 +481,8 @@ fn finish_on_mission_grid(
 /// As [`plan_mission_warm`], reporting progress and work to `obs`.
 ///
 /// A cold plan of the default design (`joint_step: true`) runs every start on a coarse slot
-/// grid when one divides the mission (`multilevel`), in parallel, carries the best to the
-/// mission's grid and finishes there. Plain Algorithm 1 (`joint_step: false`), the
+/// grid when one divides the mission (`multilevel`), in parallel, carries each coarse
+/// model's best to the mission's grid and finishes the best ranked there. Plain Algorithm 1 (`joint_step: false`), the
 /// benchmarks and warm replans run on the mission's grid only.
 pub fn plan_mission_observed(
     s: &Scenario,

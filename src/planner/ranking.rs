@@ -42,8 +42,14 @@ impl Ranking {
     /// Climb `i` ranks at `see_bits_per_joule`, unless it is ranked already (a fine run that
     /// went on past [`RANKED_AFTER_ITERATIONS`] keeps the rank it had there).
     pub fn record(&self, i: usize, see_bits_per_joule: f64) {
+        // NaN would sort above every SEE (`total_cmp`) and stop every other fine run.
+        let rank = if see_bits_per_joule.is_nan() {
+            f64::NEG_INFINITY
+        } else {
+            see_bits_per_joule
+        };
         self.with(|see| {
-            see[i].get_or_insert(see_bits_per_joule);
+            see[i].get_or_insert(rank);
         });
     }
 
@@ -101,16 +107,26 @@ pub struct Chain {
 }
 
 impl Chain {
-    /// The work of the climb and the fine run, one after the other.
-    fn slot_iterations(&self) -> f64 {
-        self.climbed.slot_iterations + self.fine.as_ref().map_or(0.0, |d| d.slot_iterations)
+    /// The work of the climb and the fine run, one after the other. An outranked climb's fine
+    /// run counts only the iterations it takes to be ranked: how far it went on depends on
+    /// when the best was ranked, and the work must not depend on the threads' timing.
+    fn slot_iterations(&self, outranked: bool) -> f64 {
+        let fine = self.fine.as_ref().map_or(0.0, |d| {
+            let ran = d.run.iterations;
+            if outranked && ran > RANKED_AFTER_ITERATIONS {
+                d.slot_iterations * f64::from(RANKED_AFTER_ITERATIONS) / f64::from(ran)
+            } else {
+                d.slot_iterations
+            }
+        });
+        self.climbed.slot_iterations + fine
     }
 }
 
 /// The plan of the chains (by model name) that ran side by side, ranked by `ranking`: the
 /// best climb's fine run or, should it have failed, the next climb finished afresh by
 /// `refinish` (its own fine run may have been stopped). The work is the longest path of the
-/// runs side by side, and a fresh finish after them.
+/// runs side by side (see [`Chain::slot_iterations`]), and a fresh finish after them.
 pub fn best_finished(
     chains: Vec<(&str, Result<Chain, PlanError>)>,
     ranking: &Ranking,
@@ -118,8 +134,8 @@ pub fn best_finished(
 ) -> Result<Finished, PlanError> {
     let work = chains
         .iter()
-        .filter_map(|(_, c)| c.as_ref().ok())
-        .map(Chain::slot_iterations)
+        .enumerate()
+        .filter_map(|(i, (_, c))| Some(c.as_ref().ok()?.slot_iterations(ranking.outranked(i))))
         .fold(0.0, f64::max);
     let mut errors = Vec::new();
     let mut order = Vec::new();
@@ -228,6 +244,10 @@ mod tests {
     }
 
     fn finished(name: &str, see: f64, slot_iterations: f64) -> Finished {
+        ran(name, see, slot_iterations, 1)
+    }
+
+    fn ran(name: &str, see: f64, slot_iterations: f64, iterations: u32) -> Finished {
         use crate::planner::{algorithm::RunResult, Iterate, Trajectory};
         let empty = Iterate {
             traj: Trajectory {
@@ -245,7 +265,7 @@ mod tests {
                 iterate: empty,
                 see_bits_per_joule: see,
                 history: vec![see],
-                iterations: 1,
+                iterations,
                 converged: true,
             },
             slot_iterations,
@@ -265,21 +285,30 @@ mod tests {
 
     #[test]
     fn the_best_ranked_fine_run_is_the_plan_and_the_next_climb_is_finished_if_it_failed() {
-        // Ranked best, and finished: its own fine run, not run again; the work is the
-        // longest path (the other chain's 100 + 300).
+        // Ranked best, and finished: its own fine run, not run again. The work is the
+        // longest path: the outranked chain's climb (100) and the ten of its 30 fine
+        // iterations (of 100 slot-iterations each) that ranked it, whatever it ran after.
         let r = Ranking::new(3);
         r.record(0, 5.0);
         r.record(1, 7.0);
         r.record(2, f64::NEG_INFINITY);
-        let chains = vec![
-            ("a", chain("a", Ok(finished("fine a", 5.5, 300.0)))),
-            ("b", chain("b", Ok(finished("fine b", 7.5, 200.0)))),
-            ("c", Err(failed())),
-        ];
+        let ranked_after = f64::from(RANKED_AFTER_ITERATIONS);
+        let chains = |a_ran: u32| {
+            vec![
+                (
+                    "a",
+                    chain("a", Ok(ran("fine a", 5.5, 100.0 * f64::from(a_ran), a_ran))),
+                ),
+                ("b", chain("b", Ok(finished("fine b", 7.5, 200.0)))),
+                ("c", Err(failed())),
+            ]
+        };
         let refinish = |_: &Finished| -> Result<Finished, PlanError> { panic!("not needed") };
-        let plan = best_finished(chains, &r, refinish).expect("a plan");
-        assert_eq!(plan.name, "fine b");
-        assert_eq!(plan.slot_iterations, 400.0);
+        for a_ran in [RANKED_AFTER_ITERATIONS + 5, 3 * RANKED_AFTER_ITERATIONS] {
+            let plan = best_finished(chains(a_ran), &r, refinish).expect("a plan");
+            assert_eq!(plan.name, "fine b");
+            assert_eq!(plan.slot_iterations, 100.0 + 100.0 * ranked_after);
+        }
         // The best climb's fine run failed after it was ranked: the next climb, whose own
         // fine run may have been stopped, is finished afresh after the others.
         let chains = vec![
@@ -290,6 +319,11 @@ mod tests {
         let plan = best_finished(chains, &r, refinish).expect("a plan");
         assert_eq!(plan.name, "afresh a");
         assert_eq!(plan.slot_iterations, 450.0);
+        // A NaN ranks last, not first.
+        let nan = Ranking::new(2);
+        nan.record(0, f64::NAN);
+        nan.record(1, 1.0);
+        assert!(nan.outranked(0) && !nan.outranked(1));
         // Nothing finishes: every failure is named.
         let chains = vec![
             ("a", chain("a", Err(failed()))),
