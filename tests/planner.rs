@@ -3,6 +3,7 @@
 use nalgebra::Vector2;
 use relay_planner::model::validate::validate;
 use relay_planner::model::{evaluate, Scenario};
+use relay_planner::output::ConvergencePoint;
 use relay_planner::planner::{plan, Design};
 
 /// A short mission (60 slots, 1.2 km apart) that plans in a few seconds.
@@ -15,6 +16,17 @@ fn short() -> Scenario {
     s.destination_xy_m = Vector2::new(500.0, 0.0);
     s.eavesdroppers_xy_m = vec![Vector2::new(200.0, -200.0)];
     s
+}
+
+/// A fine run's rank in a plan's history: its SEE after the ranked iteration, or at its end
+/// if sooner (an outranked fine run may go on past it for as long as the threads' timing
+/// lets it). `None` if `run` has no point on the grid of `slots`.
+fn fine_rank(history: &[ConvergencePoint], run: &str, slots: usize) -> Option<f64> {
+    let ranked_after = relay_planner::planner::RANKED_AFTER_ITERATIONS;
+    history
+        .iter()
+        .rfind(|p| p.run == run && p.slots == slots && p.iteration <= ranked_after)
+        .map(|p| p.see_bits_per_joule)
 }
 
 fn assert_valid_and_finite(s: &Scenario, design: Design) -> f64 {
@@ -147,10 +159,7 @@ fn the_multilevel_plan_is_deterministic_and_reports_every_run() {
         runs.iter().any(|r| r.contains("3 s slots")),
         "a coarse run: {runs:?}"
     );
-    // Each run's SEE is monotone; the plan is the final point of the fine run ranked best
-    // (its SEE after the ranked iteration, or at its end if sooner; an outranked fine run
-    // may go on past its rank for as long as the threads' timing lets it).
-    let ranked_after = relay_planner::planner::RANKED_AFTER_ITERATIONS;
+    // Each run's SEE is monotone; the plan is the final point of the fine run ranked best.
     let mut best_rank = f64::NEG_INFINITY;
     let mut best_fine = f64::NEG_INFINITY;
     let distinct: std::collections::BTreeSet<&str> = runs.iter().copied().collect();
@@ -162,14 +171,11 @@ fn the_multilevel_plan_is_deterministic_and_reports_every_run() {
             assert_eq!(w[1].iteration, w[0].iteration + 1);
         }
         let last = points.last().unwrap();
-        let rank = points
-            .iter()
-            .rfind(|p| p.iteration <= ranked_after)
-            .unwrap()
-            .see_bits_per_joule;
-        if last.slots == s.slots() && rank > best_rank {
-            best_rank = rank;
-            best_fine = last.see_bits_per_joule;
+        if let Some(rank) = fine_rank(&history, run, s.slots()) {
+            if rank > best_rank {
+                best_rank = rank;
+                best_fine = last.see_bits_per_joule;
+            }
         }
     }
     // Equal up to `Plan::with_limits_rounded`, which brings speeds over a limit by rounding
@@ -272,19 +278,19 @@ fn a_coarse_run_climbs_with_the_papers_step_first_then_the_joint_step() {
 
 #[test]
 fn every_climb_is_finished_on_the_mission_grid_and_the_best_ranked_kept() {
-    use relay_planner::planner::RANKED_AFTER_ITERATIONS;
     use relay_planner::planner::{plan_mission_capped, plan_mission_observed, Mission};
     use relay_planner::profile::Profile;
-    // Each fine run's rank: its SEE after the ranked iteration, or at its end if sooner.
+    // Each fine run's rank, by name.
     let ranks = |profile: &Profile, slots: usize| -> std::collections::BTreeMap<String, f64> {
-        let mut ranks = std::collections::BTreeMap::new();
-        for p in profile.history() {
-            let fine = p.slots == slots && p.run.starts_with("fine, from ");
-            if fine && p.iteration <= RANKED_AFTER_ITERATIONS {
-                ranks.insert(p.run.clone(), p.see_bits_per_joule);
-            }
-        }
-        ranks
+        let history = profile.history();
+        let fine: std::collections::BTreeSet<&str> = history
+            .iter()
+            .filter(|p| p.run.starts_with("fine, from "))
+            .map(|p| p.run.as_str())
+            .collect();
+        fine.into_iter()
+            .filter_map(|run| Some((run.to_string(), fine_rank(&history, run, slots)?)))
+            .collect()
     };
     let best = |ranks: &std::collections::BTreeMap<String, f64>| {
         ranks
@@ -365,13 +371,8 @@ fn a_converged_coarse_climb_is_restarted_from_its_trajectory_and_the_better_fini
     // Each chain's better climb is finished on the mission's grid, and ranked by its SEE
     // after a few fine iterations; the plan is the fine run of the higher (a stopped fine
     // run may go on a little past its rank).
-    let ranked_after = relay_planner::planner::RANKED_AFTER_ITERATIONS;
     let rank = |run: &str| {
-        history
-            .iter()
-            .rfind(|p| p.run == run && p.slots == s.slots() && p.iteration <= ranked_after)
-            .unwrap_or_else(|| panic!("no fine run '{run}'"))
-            .see_bits_per_joule
+        fine_rank(&history, run, s.slots()).unwrap_or_else(|| panic!("no fine run '{run}'"))
     };
     let fine: Vec<String> = betters.iter().map(|b| format!("fine, from {b}")).collect();
     let best = if rank(&fine[1]) > rank(&fine[0]) {

@@ -482,8 +482,8 @@ fn finish_on_mission_grid(
 ///
 /// A cold plan of the default design (`joint_step: true`) runs every start on a coarse slot
 /// grid when one divides the mission (`multilevel`), in parallel, carries each coarse
-/// model's best to the mission's grid and finishes the best ranked there. Plain Algorithm 1 (`joint_step: false`), the
-/// benchmarks and warm replans run on the mission's grid only.
+/// model's best to the mission's grid and finishes the best ranked there. Plain Algorithm 1
+/// (`joint_step: false`), the benchmarks and warm replans run on the mission's grid only.
 pub fn plan_mission_observed(
     s: &Scenario,
     mission: &Mission,

@@ -2,8 +2,8 @@
 //! each climb's fine run can begin as soon as it has climbed, on its own thread, and be
 //! stopped as soon as another climb outranks it.
 //!
-//! A climb is ranked by its fine run's SEE after [`RANKED_AFTER_ITERATIONS`] outer iterations on the
-//! mission's grid (or at the end of that run, if it ends sooner): the coarse SEE misjudges
+//! A climb is ranked by its fine run's SEE after [`RANKED_AFTER_ITERATIONS`] outer iterations
+//! on the mission's grid (or at the end of that run, if it ends sooner): the coarse SEE misjudges
 //! the speed dips of turns, and a few fine iterations judge them exactly. Only the best
 //! climb's fine run is kept, and no climb outranks the best, so that run is never stopped by
 //! the ranking: the plan is the one the best climb's fine run gives, whichever thread
