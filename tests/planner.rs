@@ -404,3 +404,68 @@ fn a_converged_coarse_climb_is_restarted_from_its_trajectory_and_the_better_fini
         .iter()
         .any(|p| p.run.starts_with("restart of ")));
 }
+
+/// Random scenario r01 of `bench/scenarios`: start and final point 1.4-1.9 km from the ground
+/// nodes, three eavesdroppers between D and them. No slot of the double circle has a secure
+/// rate on either link, and Algorithm 1 from it stays at zero secrecy.
+fn far_from_the_ground_nodes() -> Scenario {
+    let mut s = Scenario::paper();
+    s.horizon_s = 130.0;
+    s.source_xy_m = Vector2::new(-361.0, 902.7);
+    s.destination_xy_m = Vector2::new(294.4, 905.9);
+    s.eavesdroppers_xy_m = vec![
+        Vector2::new(789.6, 243.0),
+        Vector2::new(566.7, 95.6),
+        Vector2::new(553.1, -18.2),
+    ];
+    s.start_xy_m = Vector2::new(-117.8, -994.9);
+    s.final_xy_m = Vector2::new(-838.6, -425.5);
+    s.source_power_avg_dbm = 2.9;
+    s.relay_power_avg_dbm = 0.3;
+    s
+}
+
+#[test]
+fn a_plan_with_no_secrecy_from_the_double_circle_flies_over_the_ground_nodes() {
+    use relay_planner::planner::{plan_mission_capped, plan_mission_observed, Mission, Silent};
+    use relay_planner::profile::Profile;
+    let s = far_from_the_ground_nodes();
+    let m = Mission::from_scenario(&s);
+    let profile = Profile::new();
+    let out = plan_mission_observed(&s, &m, Design::Proposed, None, &profile).expect("plans");
+    let history = profile.history();
+    let from_circle: Vec<_> = history
+        .iter()
+        .filter(|p| p.run.contains("double circle"))
+        .collect();
+    assert!(!from_circle.is_empty(), "the double circle is tried first");
+    assert!(
+        from_circle.iter().all(|p| p.see_bits_per_joule <= 0.0),
+        "the double circle gives no secrecy here"
+    );
+    assert!(
+        out.start.contains("towards source and destination"),
+        "{}",
+        out.start
+    );
+    let see = out.evaluation.see_bits_per_joule;
+    assert!(see > 5e3, "default design {see} bit/J");
+    assert!(validate(&s, &out.plan).is_empty());
+    // Plain Algorithm 1 tries the same second start; DCF/wo keeps its fixed trajectory.
+    let mut plain = s.clone();
+    plain.joint_step = false;
+    let alg1 = plan(&plain, Design::Proposed).expect("plain Algorithm 1 plans");
+    assert!(
+        alg1.start.contains("towards source and destination"),
+        "{}",
+        alg1.start
+    );
+    assert!(alg1.evaluation.see_bits_per_joule > 5e3);
+    assert!(see >= 0.995 * alg1.evaluation.see_bits_per_joule);
+    let dcf = plan(&s, Design::Dcf).expect("DCF plans");
+    assert_eq!(dcf.evaluation.see_bits_per_joule, 0.0);
+    // The anytime quick plan (three coarse iterations, carried over) tries it too.
+    let quick = plan_mission_capped(&s, &m, 3, 0, &Silent).expect("quick plan");
+    assert!(quick.evaluation.see_bits_per_joule > 0.0);
+    assert!(validate(&s, &quick.plan).is_empty());
+}

@@ -75,6 +75,113 @@ pub fn double_circular_waypoints(ctx: &Context, laps: u32) -> Option<Vec<Vector2
     Some(p)
 }
 
+/// Waypoints of a start that flies over the ground nodes: q0 -> S -> D -> qF at the
+/// minimum-power speed (faster if the horizon needs it, up to 0.95 V_max), the time to spare
+/// spent in whole laps of a circle through S and one through D, each of at least the turn
+/// radius v^2 / a_max (a loiter too short for one lap goes to the next leg, flown slower).
+/// A horizon too short to fly over both pulls the two turning points from S and D towards
+/// their closest points on the segment q0 -> qF, as little as it can (`None` only when not
+/// even that segment can be flown).
+///
+/// The double circle stays near q0 and qF. Where S and D are far from both, no slot of it
+/// has a secure rate on either link; a secure rate is clipped at zero ([.]^+), so the SCA
+/// steps see nothing to gain by moving and Algorithm 1 stays at zero secrecy.
+pub fn visit_waypoints(ctx: &Context) -> Option<Vec<Vector2<f64>>> {
+    let s = ctx.scenario;
+    let n = ctx.n();
+    let dt = s.slot_s;
+    let (q0, qf) = (ctx.mission.start_xy_m, ctx.mission.final_xy_m);
+    let fastest = s.v_max_mps * 0.95;
+    // A slot of rounding per leg.
+    let flyable_m = fastest * n.saturating_sub(3) as f64 * dt;
+    let towards = |node: Vector2<f64>, alpha: f64| {
+        if alpha >= 1.0 {
+            return node;
+        }
+        let d = qf - q0;
+        let t = if d.norm_squared() > 0.0 {
+            ((node - q0).dot(&d) / d.norm_squared()).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        let foot = q0 + d * t;
+        foot + (node - foot) * alpha
+    };
+    let legs_at = |alpha: f64| {
+        let (a, b) = (
+            towards(s.source_xy_m, alpha),
+            towards(s.destination_xy_m, alpha),
+        );
+        [(q0, a), (a, b), (b, qf)]
+    };
+    let length_m = |alpha: f64| -> f64 { legs_at(alpha).iter().map(|(a, b)| (b - a).norm()).sum() };
+    if length_m(0.0) > flyable_m {
+        return None;
+    }
+    // The length is convex in alpha and within reach at 0: bisect for the largest in reach.
+    let alpha = if length_m(1.0) <= flyable_m {
+        1.0
+    } else {
+        let (mut lo, mut hi) = (0.0, 1.0);
+        for _ in 0..40 {
+            let mid = 0.5 * (lo + hi);
+            if length_m(mid) <= flyable_m {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        lo
+    };
+    let legs = legs_at(alpha);
+    let needed = length_m(alpha) / (n.saturating_sub(3).max(1) as f64 * dt);
+    let speed = min_power_speed_mps(s).max(needed).min(fastest);
+    let mut leg_slots: Vec<usize> = legs
+        .iter()
+        .map(|(a, b)| ((b - a).norm() / (speed * dt)).ceil() as usize)
+        .collect();
+    let flying: usize = leg_slots.iter().sum();
+    if flying > n {
+        return None;
+    }
+    let spare = n - flying;
+    let lap_min_m = 2.0 * PI * speed * speed / s.a_max_mps2;
+    let mut laps = [0usize; 2];
+    let mut loiter = [spare / 2, spare - spare / 2];
+    for node in 0..2 {
+        laps[node] = (speed * loiter[node] as f64 * dt / lap_min_m).floor() as usize;
+        if laps[node] == 0 {
+            leg_slots[node + 1] += loiter[node];
+            loiter[node] = 0;
+        }
+    }
+    let mut p = Vec::with_capacity(n + 1);
+    p.push(q0);
+    for (leg, &(a, b)) in legs.iter().enumerate() {
+        let m = leg_slots[leg];
+        p.extend((1..=m).map(|j| a + (b - a) * (j as f64 / m as f64)));
+        if leg < 2 && laps[leg] > 0 {
+            let (m, laps) = (loiter[leg], laps[leg] as f64);
+            let radius = speed * m as f64 * dt / (2.0 * PI * laps);
+            let length = (b - a).norm();
+            let dir = if length > 1e-9 {
+                (b - a) / length
+            } else {
+                Vector2::new(1.0, 0.0)
+            };
+            // Entered along the leg, through the node at phi = 0 and once every lap.
+            let normal = Vector2::new(-dir.y, dir.x);
+            let centre = b + normal * radius;
+            p.extend((1..=m).map(|j| {
+                let phi = 2.0 * PI * laps * j as f64 / m as f64;
+                centre + (dir * phi.sin() - normal * phi.cos()) * radius
+            }));
+        }
+    }
+    debug_assert_eq!(p.len(), n + 1);
+    Some(p)
+}
+
 /// The feasible trajectory closest to `waypoints` (sum of distances), subject to the
 /// kinematics, limits and boundary conditions of (P1): a small SOCP.
 pub fn project(
@@ -106,4 +213,89 @@ pub fn project(
         source: e,
     })?;
     Ok(kin.read(&sol, ctx))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::Scenario;
+    use crate::planner::mission::Mission;
+
+    fn far_nodes() -> Scenario {
+        let mut s = Scenario::paper();
+        s.horizon_s = 300.0;
+        s.start_xy_m = Vector2::new(0.0, -900.0);
+        s.final_xy_m = Vector2::new(200.0, -900.0);
+        s.source_xy_m = Vector2::new(-600.0, 600.0);
+        s.destination_xy_m = Vector2::new(600.0, 600.0);
+        s
+    }
+
+    #[test]
+    fn the_visit_flies_over_both_nodes_and_loiters_in_whole_laps() {
+        let s = far_nodes();
+        let ctx = Context::new(&s, Mission::from_scenario(&s));
+        // 4.4 km at 30 m/s: about 147 s of flight, 76-77 s over each node, two laps of 180-185 m.
+        let p = visit_waypoints(&ctx).expect("4.4 km in 300 s");
+        assert_eq!(p.len(), ctx.n() + 1);
+        assert_eq!(p[0], s.start_xy_m);
+        assert!((p[ctx.n()] - s.final_xy_m).norm() < 1e-9);
+        for w in p.windows(2) {
+            assert!((w[1] - w[0]).norm() / s.slot_s <= s.v_max_mps, "{w:?}");
+        }
+        let turn_m = min_power_speed_mps(&s).powi(2) / s.a_max_mps2;
+        for node in [s.source_xy_m, s.destination_xy_m] {
+            // Over the node on arrival and after the last lap (after the first too, when a
+            // lap is a whole number of slots).
+            let over: Vec<usize> = (0..p.len())
+                .filter(|&i| (p[i] - node).norm() < 1e-6)
+                .collect();
+            assert!((2..=3).contains(&over.len()), "over {node:?} at {over:?}");
+            let diameter = p[over[0]..=over[over.len() - 1]]
+                .iter()
+                .map(|q| (q - node).norm())
+                .fold(0.0, f64::max);
+            assert!(diameter >= 2.0 * turn_m, "loiter diameter {diameter} m");
+            assert!(
+                diameter < 2.0 * turn_m * 1.1,
+                "loiter diameter {diameter} m"
+            );
+        }
+    }
+
+    #[test]
+    fn a_horizon_too_short_to_fly_over_both_pulls_the_visit_towards_the_segment() {
+        let mut s = far_nodes();
+        let fastest = 0.95 * s.v_max_mps;
+        let closest = |p: &[Vector2<f64>], node: Vector2<f64>| {
+            p.iter()
+                .map(|q| (q - node).norm())
+                .fold(f64::INFINITY, f64::min)
+        };
+        // 4.4 km at 0.95 V_max = 38 m/s takes 115 s: over both in 130 s, faster than the
+        // minimum-power speed.
+        s.horizon_s = 130.0;
+        let ctx = Context::new(&s, Mission::from_scenario(&s));
+        let p = visit_waypoints(&ctx).expect("over both");
+        assert!(closest(&p, s.source_xy_m) < 1e-6);
+        for w in p.windows(2) {
+            assert!((w[1] - w[0]).norm() / s.slot_s <= fastest + 1e-9);
+        }
+        // In 100 s only part of the way (the segment q0 -> qF is 1.5 km from S).
+        s.horizon_s = 100.0;
+        let ctx = Context::new(&s, Mission::from_scenario(&s));
+        let p = visit_waypoints(&ctx).expect("towards both");
+        let (near_s, near_d) = (closest(&p, s.source_xy_m), closest(&p, s.destination_xy_m));
+        assert!(near_s > 1.0 && near_s < 1000.0, "{near_s} m from S");
+        assert!(near_d > 1.0 && near_d < 1000.0, "{near_d} m from D");
+        assert_eq!(p.len(), ctx.n() + 1);
+        assert!((p[ctx.n()] - s.final_xy_m).norm() < 1e-9);
+        for w in p.windows(2) {
+            assert!((w[1] - w[0]).norm() / s.slot_s <= fastest + 1e-9);
+        }
+        // Not even q0 -> qF (200 m) in 5 s.
+        s.horizon_s = 5.0;
+        let ctx = Context::new(&s, Mission::from_scenario(&s));
+        assert!(visit_waypoints(&ctx).is_none());
+    }
 }

@@ -307,6 +307,7 @@ fn multilevel_plan(
     ctx: &Context,
     f: usize,
     design: Design,
+    set: StartSet,
     base: &algorithm::RunOptions,
     obs: &dyn Observer,
 ) -> Result<Finished, PlanError> {
@@ -328,7 +329,7 @@ fn multilevel_plan(
     multilevel_runs(
         ctx,
         f,
-        design,
+        (design, set),
         (&cbase, &fbase),
         (n_models, RESTART_ITERATIONS),
         obs,
@@ -345,7 +346,7 @@ fn multilevel_plan(
 fn multilevel_runs(
     ctx: &Context,
     f: usize,
-    design: Design,
+    (design, starts): (Design, StartSet),
     (cbase, fbase): (&algorithm::RunOptions, &algorithm::RunOptions),
     (n_models, restart_iterations): (usize, u32),
     obs: &dyn Observer,
@@ -357,6 +358,7 @@ fn multilevel_runs(
         mission: &cm,
         factor: f,
         design,
+        starts,
         options: cbase,
         restart_iterations,
     };
@@ -399,6 +401,8 @@ struct Coarse<'a> {
     mission: &'a Mission,
     factor: usize,
     design: Design,
+    /// The starts every climb runs from.
+    starts: StartSet,
     options: &'a algorithm::RunOptions,
     /// Outer iterations of the restart of a converged climb; 0: no restart.
     restart_iterations: u32,
@@ -424,7 +428,7 @@ fn climb(
     let f = coarse.factor;
     let cctx = Context::new(coarse.scenario, coarse.mission.clone())
         .with_propulsion_samples(if sampled { f } else { 1 });
-    let starts = starts_with_step(&cctx, coarse.design, step, obs)?;
+    let starts = starts_with_step(&cctx, coarse.design, coarse.starts, step, obs)?;
     let level = format!("{} s slots, {model}", coarse.scenario.slot_s);
     let climbed = run_starts(&cctx, starts, coarse.options, &level, obs)?;
     if !climbed.run.converged || coarse.restart_iterations == 0 {
@@ -498,43 +502,77 @@ pub fn plan_mission_observed(
             && validate_with(s, p, mission.final_velocity_mps).is_empty()
     });
     let base = run_options(s, design);
-    let final_step = base.step;
-    // Plain Algorithm 1 (`joint_step: false`) stays the paper's: one grid, one step.
-    let coarse = (design == Design::Proposed && s.joint_step && warm_start.is_none())
-        .then(|| multilevel::factor(s, mission))
-        .flatten();
-    let finished = if let Some(p) = warm_start {
-        let st = Start {
-            name: "warm (current plan)".to_string(),
-            iterate: Iterate::from_plan(p),
-            step: final_step,
-        };
-        // A warm start is near an optimum, as a multilevel fine run is.
-        let warm = near_optimum(&base);
-        run_starts(&ctx, vec![st], &warm, "", obs)?
-    } else if let Some(f) = coarse {
-        // A mission too tight for controls held over coarse slots (or a failed coarse
-        // chain) falls back to the mission's own grid.
-        match multilevel_plan(&ctx, f, design, &base, obs) {
-            Ok(done) => done,
-            Err(_) => run_starts(
-                &ctx,
-                starts_with_step(&ctx, design, final_step, obs)?,
-                &base,
-                "",
-                obs,
-            )?,
+    let finished = match warm_start {
+        Some(p) => {
+            let st = Start {
+                name: "warm (current plan)".to_string(),
+                iterate: Iterate::from_plan(p),
+                step: base.step,
+            };
+            // A warm start is near an optimum, as a multilevel fine run is.
+            run_starts(&ctx, vec![st], &near_optimum(&base), "", obs)?
         }
-    } else {
-        run_starts(
-            &ctx,
-            starts_with_step(&ctx, design, final_step, obs)?,
-            &base,
-            "",
-            obs,
-        )?
+        None => cold_plan(&ctx, design, StartSet::Usual, &base, obs)?,
     };
+    let finished = with_secrecy(design, finished, || {
+        cold_plan(&ctx, design, StartSet::Visit, &base, obs)
+    });
     finish(s, &ctx, mission, design, finished)
+}
+
+/// A cold plan from the starts of `set`: on a coarse grid first when the design is the
+/// default (`joint_step: true`) and one divides the mission; plain Algorithm 1
+/// (`joint_step: false`) stays the paper's, one grid and one step. A mission too tight for
+/// controls held over coarse slots (or a failed coarse chain) falls back to its own grid.
+fn cold_plan(
+    ctx: &Context,
+    design: Design,
+    set: StartSet,
+    base: &algorithm::RunOptions,
+    obs: &dyn Observer,
+) -> Result<Finished, PlanError> {
+    let s = ctx.scenario;
+    let single = || {
+        let starts = starts_with_step(ctx, design, set, base.step, obs)?;
+        run_starts(ctx, starts, base, "", obs)
+    };
+    let coarse = (design == Design::Proposed && s.joint_step)
+        .then(|| multilevel::factor(s, &ctx.mission))
+        .flatten();
+    match coarse {
+        Some(f) => multilevel_plan(ctx, f, design, set, base, obs).or_else(|_| single()),
+        None => single(),
+    }
+}
+
+/// A plan of the proposed design that ends with no secrecy at all is planned again by
+/// `retry` (from the flight over S and D, `StartSet::Visit`), and the better kept; its work
+/// adds the retry's. The usual starts circle near q0 and qF, and where S and D are far from
+/// both, Algorithm 1 cannot leave zero secrecy from them (`initial::visit_waypoints`). A
+/// plan with any secrecy, and the fixed-trajectory designs, are left as they are.
+fn with_secrecy(
+    design: Design,
+    finished: Finished,
+    retry: impl FnOnce() -> Result<Finished, PlanError>,
+) -> Finished {
+    if design != Design::Proposed || finished.run.see_bits_per_joule > 0.0 {
+        return finished;
+    }
+    match retry() {
+        Ok(again) => {
+            let slot_iterations = finished.slot_iterations + again.slot_iterations;
+            let better = if again.run.see_bits_per_joule > finished.run.see_bits_per_joule {
+                again
+            } else {
+                finished
+            };
+            Finished {
+                slot_iterations,
+                ..better
+            }
+        }
+        Err(_) => finished,
+    }
 }
 
 /// A cold plan of the proposed design with capped effort, for anytime planning: the
@@ -557,40 +595,46 @@ pub fn plan_mission_capped(
         .joint_step
         .then(|| multilevel::factor(s, mission))
         .flatten();
-    let multilevel = coarse.and_then(|f| {
-        let cbase = algorithm::RunOptions {
-            max_iterations: coarse_iterations.min(s.max_iterations),
-            tolerance: base.tolerance * COARSE_TOLERANCE_FACTOR,
-            ..base.clone()
-        };
-        // Its fine run drops the momentum at a new schedule, as the warm legs after it do
-        // (`docs/DESIGN.md`, momentum).
-        let fbase = algorithm::RunOptions {
-            max_iterations: fine_iterations.min(s.max_iterations),
-            ..fine_options(&base)
-        };
-        let n_models = if s.multi_start { 3 } else { 2 };
-        // A capped climb (the quick plan's) is carried over as it is, even one that
-        // converged under its cap, so the leg stays within its slot; the coarse leg's whole
-        // climb restarts.
-        let restart = if coarse_iterations < s.max_iterations {
-            0
-        } else {
-            RESTART_ITERATIONS
-        };
-        multilevel_runs(&ctx, f, design, (&cbase, &fbase), (n_models, restart), obs).ok()
-    });
-    let finished = match multilevel {
-        Some(done) => done,
-        None => {
-            let capped = algorithm::RunOptions {
-                max_iterations: fine_iterations.clamp(1, s.max_iterations.max(1)),
+    let capped_plan = |set: StartSet| -> Result<Finished, PlanError> {
+        let multilevel = coarse.and_then(|f| {
+            let cbase = algorithm::RunOptions {
+                max_iterations: coarse_iterations.min(s.max_iterations),
+                tolerance: base.tolerance * COARSE_TOLERANCE_FACTOR,
                 ..base.clone()
             };
-            let starts = starts_with_step(&ctx, design, base.step, obs)?;
-            run_starts(&ctx, starts.into_iter().take(1).collect(), &capped, "", obs)?
+            // Its fine run drops the momentum at a new schedule, as the warm legs after it do
+            // (`docs/DESIGN.md`, momentum).
+            let fbase = algorithm::RunOptions {
+                max_iterations: fine_iterations.min(s.max_iterations),
+                ..fine_options(&base)
+            };
+            let n_models = if s.multi_start { 3 } else { 2 };
+            // A capped climb (the quick plan's) is carried over as it is, even one that
+            // converged under its cap, so the leg stays within its slot; the coarse leg's
+            // whole climb restarts.
+            let restart = if coarse_iterations < s.max_iterations {
+                0
+            } else {
+                RESTART_ITERATIONS
+            };
+            let options = (&cbase, &fbase);
+            multilevel_runs(&ctx, f, (design, set), options, (n_models, restart), obs).ok()
+        });
+        match multilevel {
+            Some(done) => Ok(done),
+            None => {
+                let capped = algorithm::RunOptions {
+                    max_iterations: fine_iterations.clamp(1, s.max_iterations.max(1)),
+                    ..base.clone()
+                };
+                let starts = starts_with_step(&ctx, design, set, base.step, obs)?;
+                run_starts(&ctx, starts.into_iter().take(1).collect(), &capped, "", obs)
+            }
         }
     };
+    let finished = with_secrecy(design, capped_plan(StartSet::Usual)?, || {
+        capped_plan(StartSet::Visit)
+    });
     finish(s, &ctx, mission, design, finished)
 }
 
@@ -603,14 +647,29 @@ pub fn coarse_factor(s: &Scenario, slots: usize) -> Option<usize> {
     multilevel::factor(s, &mission)
 }
 
-/// The usual starts on `ctx`'s grid, each with `step`.
+/// Which starts a plan runs from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum StartSet {
+    /// The design's own: the double circle (with `multi_start`, also two laps and straight).
+    Usual,
+    /// The flight over the ground nodes (`initial::visit_waypoints`): the second try of a
+    /// plan of the proposed design whose usual starts end with no secrecy at all.
+    Visit,
+}
+
+/// The starts of `set` on `ctx`'s grid, each with `step`.
 fn starts_with_step(
     ctx: &Context,
     design: Design,
+    set: StartSet,
     step: Step5,
     obs: &dyn Observer,
 ) -> Result<Vec<Start>, PlanError> {
-    Ok(starts(ctx, design, obs)?
+    let starts = match set {
+        StartSet::Usual => starts(ctx, design, obs)?,
+        StartSet::Visit => visit_start(ctx, obs)?.into_iter().collect(),
+    };
+    Ok(starts
         .into_iter()
         .map(|(name, iterate)| Start {
             name,
@@ -627,7 +686,7 @@ pub fn plan_single_grid(s: &Scenario, obs: &dyn Observer) -> Result<PlanOutcome,
     let mission = Mission::from_scenario(s);
     let ctx = Context::new(s, mission.clone());
     let base = near_optimum(&run_options(s, Design::Proposed));
-    let first = starts_with_step(&ctx, Design::Proposed, base.step, obs)?
+    let first = starts_with_step(&ctx, Design::Proposed, StartSet::Usual, base.step, obs)?
         .into_iter()
         .take(1)
         .collect();
@@ -702,6 +761,18 @@ fn finish(
         history: run.history,
         start,
     })
+}
+
+/// The start that flies over S and D, if the horizon allows it.
+fn visit_start(ctx: &Context, obs: &dyn Observer) -> Result<Option<(String, Iterate)>, PlanError> {
+    let Some(w) = initial::visit_waypoints(ctx) else {
+        return Ok(None);
+    };
+    let t = initial::project(ctx, &w, obs)?;
+    Ok(Some((
+        "towards source and destination".to_string(),
+        Iterate::start(ctx.scenario, t),
+    )))
 }
 
 /// Initial iterates: trajectory plus uniform powers at the budgets, all slots receiving and
