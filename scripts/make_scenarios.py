@@ -2,11 +2,13 @@
 """Writes the benchmark's random scenarios, bench/scenarios/rNN.yaml, as ROS 2 parameter files.
 
 Seeded: the same seed gives the same files. Each scenario draws a source, a destination, one
-to three eavesdroppers (at least 150 m from both ground nodes, so secrecy is possible), start
-and final points no farther apart than 20 m/s times the horizon, source and relay power
-budgets in 0-30 dBm, and a horizon of 60-400 s; everything else is the paper's scenario.
+to three eavesdroppers (at least 150 m from both ground nodes), start and final points no
+farther apart than 20 m/s times the horizon, source and relay power budgets in 0-30 dBm, and a
+horizon of 60-400 s; everything else is the paper's scenario. Secrecy is not always possible:
+in some short missions the UAV cannot come near both ground nodes. A larger --count with the
+same seed keeps the earlier scenarios (only their header line, "i of count", changes).
 
-    python3 scripts/make_scenarios.py [--seed 2026] [--count 50] [--out bench/scenarios]
+    python3 scripts/make_scenarios.py [--seed 2026] [--count 70] [--out bench/scenarios]
 """
 import argparse
 import math
@@ -49,7 +51,7 @@ def scenario(rng):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--seed", type=int, default=2026)
-    ap.add_argument("--count", type=int, default=50)
+    ap.add_argument("--count", type=int, default=70)
     ap.add_argument("--out", default="bench/scenarios")
     a = ap.parse_args()
     rng = random.Random(a.seed)

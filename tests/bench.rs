@@ -6,10 +6,10 @@ use relay_planner::bench::{scenario_files, BenchError};
 use relay_planner::params::load_scenario;
 
 #[test]
-fn the_fifty_random_scenarios_load_and_span_their_ranges() {
+fn the_seventy_random_scenarios_load_and_span_their_ranges() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("bench/scenarios");
     let files = scenario_files(&dir).expect("scenario folder");
-    assert_eq!(files.len(), 50);
+    assert_eq!(files.len(), 70);
     let mut horizons = Vec::new();
     for f in &files {
         let s = load_scenario(f).unwrap_or_else(|e| panic!("{}: {e}", f.display()));
@@ -27,7 +27,7 @@ fn the_fifty_random_scenarios_load_and_span_their_ranges() {
         horizons.push(s.horizon_s);
     }
     horizons.sort_by(f64::total_cmp);
-    assert!(horizons[0] <= 70.0 && horizons[49] >= 390.0, "{horizons:?}");
+    assert!(horizons[0] <= 70.0 && horizons[69] >= 390.0, "{horizons:?}");
 }
 
 #[test]

@@ -1,4 +1,4 @@
-# Random benchmark scenario 37 of 50 (scripts/make_scenarios.py --seed 2026).
+# Random benchmark scenario 37 of 70 (scripts/make_scenarios.py --seed 2026).
 relay_planner:
   ros__parameters:
     horizon_s: 70.0

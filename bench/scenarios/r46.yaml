@@ -1,4 +1,4 @@
-# Random benchmark scenario 46 of 50 (scripts/make_scenarios.py --seed 2026).
+# Random benchmark scenario 46 of 70 (scripts/make_scenarios.py --seed 2026).
 relay_planner:
   ros__parameters:
     horizon_s: 60.0
