@@ -27,7 +27,8 @@ fn the_seventy_random_scenarios_load_and_span_their_ranges() {
         horizons.push(s.horizon_s);
     }
     horizons.sort_by(f64::total_cmp);
-    assert!(horizons[0] <= 70.0 && horizons[69] >= 390.0, "{horizons:?}");
+    let (first, last) = (horizons[0], horizons[horizons.len() - 1]);
+    assert!(first <= 70.0 && last >= 390.0, "{horizons:?}");
 }
 
 #[test]

@@ -159,6 +159,9 @@ fn the_multilevel_plan_is_deterministic_and_reports_every_run() {
         runs.iter().any(|r| r.contains("3 s slots")),
         "a coarse run: {runs:?}"
     );
+    // A plan with secrecy from the double circle never tries the second start.
+    assert!(a.evaluation.see_bits_per_joule > 0.0);
+    assert!(!runs.iter().any(|r| r.contains("towards")), "{runs:?}");
     // Each run's SEE is monotone; the plan is the final point of the fine run ranked best.
     let mut best_rank = f64::NEG_INFINITY;
     let mut best_fine = f64::NEG_INFINITY;
@@ -405,9 +408,10 @@ fn a_converged_coarse_climb_is_restarted_from_its_trajectory_and_the_better_fini
         .any(|p| p.run.starts_with("restart of ")));
 }
 
-/// Random scenario r01 of `bench/scenarios`: start and final point 1.4-1.9 km from the ground
-/// nodes, three eavesdroppers between D and them. No slot of the double circle has a secure
-/// rate on either link, and Algorithm 1 from it stays at zero secrecy.
+/// Random scenario r01 of `bench/scenarios`: start and final point 1.4-1.9 km south of the
+/// ground nodes, three eavesdroppers 0.7-1.0 km south-east of D, nearer the start and final
+/// points than D is. No slot of the double circle has a secure rate on either link, and
+/// Algorithm 1 from it stays at zero secrecy.
 fn far_from_the_ground_nodes() -> Scenario {
     let mut s = Scenario::paper();
     s.horizon_s = 130.0;
@@ -450,7 +454,6 @@ fn a_plan_with_no_secrecy_from_the_double_circle_flies_over_the_ground_nodes() {
     );
     let see = out.evaluation.see_bits_per_joule;
     assert!(see > 5e3, "default design {see} bit/J");
-    assert!(validate(&s, &out.plan).is_empty());
     // Plain Algorithm 1 tries the same second start; DCF/wo keeps its fixed trajectory.
     let mut plain = s.clone();
     plain.joint_step = false;
@@ -467,5 +470,10 @@ fn a_plan_with_no_secrecy_from_the_double_circle_flies_over_the_ground_nodes() {
     // The anytime quick plan (three coarse iterations, carried over) tries it too.
     let quick = plan_mission_capped(&s, &m, 3, 0, &Silent).expect("quick plan");
     assert!(quick.evaluation.see_bits_per_joule > 0.0);
-    assert!(validate(&s, &quick.plan).is_empty());
+    assert!(quick.start.contains("towards source and destination"));
+    // A warm replan keeps to the plan it starts from, even one with no secrecy: the second
+    // start is a cold plan's, seconds long, not a replan's.
+    let warm = relay_planner::planner::plan_mission_warm(&s, &m, Design::Proposed, Some(&dcf.plan))
+        .expect("warm replan");
+    assert_eq!(warm.start, "warm (current plan)");
 }

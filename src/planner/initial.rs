@@ -1,5 +1,6 @@
-//! Initial trajectories: straight flight and the double circle (Section III-D, NOTES 8),
-//! made kinematically feasible by projection onto the motion constraints.
+//! Initial trajectories: straight flight, the double circle (Section III-D, NOTES 8) and the
+//! flight towards the ground nodes (the second start where the double circle has no
+//! secrecy), made kinematically feasible by projection onto the motion constraints.
 
 use std::f64::consts::PI;
 
@@ -38,11 +39,7 @@ pub fn double_circular_waypoints(ctx: &Context, laps: u32) -> Option<Vec<Vector2
     let (q0, qf) = (ctx.mission.start_xy_m, ctx.mission.final_xy_m);
     let speed = min_power_speed_mps(s).min(s.v_max_mps * 0.95);
     let length = (qf - q0).norm();
-    let dir = if length > 1e-9 {
-        (qf - q0) / length
-    } else {
-        Vector2::new(1.0, 0.0)
-    };
+    let dir = direction(q0, qf);
     let normal = Vector2::new(-dir.y, dir.x);
     // N_s: the segment's slots, rounded to the parity of N so both circles get N_c slots.
     let mut ns = (length / (speed * dt)).round() as usize;
@@ -59,7 +56,7 @@ pub fn double_circular_waypoints(ctx: &Context, laps: u32) -> Option<Vec<Vector2
     let radius = speed * nc as f64 * dt / (2.0 * PI * laps as f64);
     let circle = |centre: Vector2<f64>, k: usize| {
         let phi = 2.0 * PI * laps as f64 * k as f64 / nc as f64;
-        centre + (dir * phi.sin() - normal * phi.cos()) * radius
+        on_circle(centre, (dir, normal), radius, phi)
     };
     let (c1, c2) = (q0 + normal * radius, qf + normal * radius);
     let mut p = Vec::with_capacity(n + 1);
@@ -75,13 +72,36 @@ pub fn double_circular_waypoints(ctx: &Context, laps: u32) -> Option<Vec<Vector2
     Some(p)
 }
 
+/// The unit vector from `a` to `b`, or +x when they coincide.
+fn direction(a: Vector2<f64>, b: Vector2<f64>) -> Vector2<f64> {
+    let length = (b - a).norm();
+    if length > 1e-9 {
+        (b - a) / length
+    } else {
+        Vector2::new(1.0, 0.0)
+    }
+}
+
+/// The point at angle `phi` of the circle of `radius_m` about `centre` that is entered along
+/// `dir` at phi = 0, at `centre - normal * radius_m` (`normal`: `dir` turned left).
+fn on_circle(
+    centre: Vector2<f64>,
+    (dir, normal): (Vector2<f64>, Vector2<f64>),
+    radius_m: f64,
+    phi: f64,
+) -> Vector2<f64> {
+    centre + (dir * phi.sin() - normal * phi.cos()) * radius_m
+}
+
 /// Waypoints of a start that flies over the ground nodes: q0 -> S -> D -> qF at the
 /// minimum-power speed (faster if the horizon needs it, up to 0.95 V_max), the time to spare
 /// spent in whole laps of a circle through S and one through D, each of at least the turn
-/// radius v^2 / a_max (a loiter too short for one lap goes to the next leg, flown slower).
-/// A horizon too short to fly over both pulls the two turning points from S and D towards
-/// their closest points on the segment q0 -> qF, as little as it can (`None` only when not
-/// even that segment can be flown).
+/// radius v^2 / a_max. A loiter too short for that is one lap flown slower, as tight as a_max
+/// allows, down to half the speed; shorter still, its slots lengthen the legs in proportion
+/// to their lengths (a fixed wing cannot hover). A horizon too short to fly over both pulls
+/// the two turning points from S and D towards their closest points on the segment q0 -> qF,
+/// as little as it can. `None` when not even the route through those closest points can be
+/// flown.
 ///
 /// The double circle stays near q0 and qF. Where S and D are far from both, no slot of it
 /// has a secure rate on either link; a secure rate is clipped at zero ([.]^+), so the SCA
@@ -91,9 +111,9 @@ pub fn visit_waypoints(ctx: &Context) -> Option<Vec<Vector2<f64>>> {
     let n = ctx.n();
     let dt = s.slot_s;
     let (q0, qf) = (ctx.mission.start_xy_m, ctx.mission.final_xy_m);
-    let fastest = s.v_max_mps * 0.95;
+    let fastest_mps = s.v_max_mps * 0.95;
     // A slot of rounding per leg.
-    let flyable_m = fastest * n.saturating_sub(3) as f64 * dt;
+    let flyable_m = fastest_mps * n.saturating_sub(3) as f64 * dt;
     let towards = |node: Vector2<f64>, alpha: f64| {
         if alpha >= 1.0 {
             return node;
@@ -118,7 +138,8 @@ pub fn visit_waypoints(ctx: &Context) -> Option<Vec<Vector2<f64>>> {
     if length_m(0.0) > flyable_m {
         return None;
     }
-    // The length is convex in alpha and within reach at 0: bisect for the largest in reach.
+    // The turning points are affine in alpha, so the length is convex in it, and within
+    // reach at 0: bisect for the largest alpha in reach.
     let alpha = if length_m(1.0) <= flyable_m {
         1.0
     } else {
@@ -134,26 +155,53 @@ pub fn visit_waypoints(ctx: &Context) -> Option<Vec<Vector2<f64>>> {
         lo
     };
     let legs = legs_at(alpha);
-    let needed = length_m(alpha) / (n.saturating_sub(3).max(1) as f64 * dt);
-    let speed = min_power_speed_mps(s).max(needed).min(fastest);
-    let mut leg_slots: Vec<usize> = legs
+    let leg_m: Vec<f64> = legs.iter().map(|(a, b)| (b - a).norm()).collect();
+    let needed_mps = length_m(alpha) / (n.saturating_sub(3).max(1) as f64 * dt);
+    let speed_mps = min_power_speed_mps(s).max(needed_mps).min(fastest_mps);
+    let mut leg_slots: Vec<usize> = leg_m
         .iter()
-        .map(|(a, b)| ((b - a).norm() / (speed * dt)).ceil() as usize)
+        .map(|l| (l / (speed_mps * dt)).ceil() as usize)
         .collect();
     let flying: usize = leg_slots.iter().sum();
     if flying > n {
         return None;
     }
     let spare = n - flying;
-    let lap_min_m = 2.0 * PI * speed * speed / s.a_max_mps2;
-    let mut laps = [0usize; 2];
+    let lap_min_m = 2.0 * PI * speed_mps * speed_mps / s.a_max_mps2;
     let mut loiter = [spare / 2, spare - spare / 2];
+    let mut laps = [0usize; 2];
+    let mut lap_speed_mps = [speed_mps; 2];
+    let mut unused = 0;
     for node in 0..2 {
-        laps[node] = (speed * loiter[node] as f64 * dt / lap_min_m).floor() as usize;
-        if laps[node] == 0 {
-            leg_slots[node + 1] += loiter[node];
+        let m = loiter[node];
+        // At least four slots a lap: a coarser polygon is no circle.
+        let whole = ((speed_mps * m as f64 * dt / lap_min_m).floor() as usize).min(m / 4);
+        // One lap of m slots at v turns at v^2 / r = 2 pi v / (m dt): a_max bounds v.
+        let tight_mps = (s.a_max_mps2 * m as f64 * dt / (2.0 * PI)).min(speed_mps);
+        if whole > 0 {
+            laps[node] = whole;
+        } else if m >= 4 && tight_mps >= 0.5 * speed_mps {
+            laps[node] = 1;
+            lap_speed_mps[node] = tight_mps;
+        } else {
+            unused += m;
             loiter[node] = 0;
         }
+    }
+    let total_m: f64 = leg_m.iter().sum();
+    if unused > 0 && total_m > 0.0 {
+        let mut given = 0;
+        for (slots, l) in leg_slots.iter_mut().zip(&leg_m) {
+            let extra = (unused as f64 * l / total_m).floor() as usize;
+            *slots += extra;
+            given += extra;
+        }
+        let longest = (0..3).fold(0, |k, i| if leg_m[i] > leg_m[k] { i } else { k });
+        leg_slots[longest] += unused - given;
+    } else if unused > 0 {
+        // Nowhere to fly (q0, S, D and qF at one point): one lap over S, however tight.
+        loiter[0] += unused;
+        laps[0] = laps[0].max(1);
     }
     let mut p = Vec::with_capacity(n + 1);
     p.push(q0);
@@ -162,24 +210,19 @@ pub fn visit_waypoints(ctx: &Context) -> Option<Vec<Vector2<f64>>> {
         p.extend((1..=m).map(|j| a + (b - a) * (j as f64 / m as f64)));
         if leg < 2 && laps[leg] > 0 {
             let (m, laps) = (loiter[leg], laps[leg] as f64);
-            let radius = speed * m as f64 * dt / (2.0 * PI * laps);
-            let length = (b - a).norm();
-            let dir = if length > 1e-9 {
-                (b - a) / length
-            } else {
-                Vector2::new(1.0, 0.0)
-            };
+            let radius_m = lap_speed_mps[leg] * m as f64 * dt / (2.0 * PI * laps);
             // Entered along the leg, through the node at phi = 0 and once every lap.
+            let dir = direction(a, b);
             let normal = Vector2::new(-dir.y, dir.x);
-            let centre = b + normal * radius;
+            let centre = b + normal * radius_m;
             p.extend((1..=m).map(|j| {
                 let phi = 2.0 * PI * laps * j as f64 / m as f64;
-                centre + (dir * phi.sin() - normal * phi.cos()) * radius
+                on_circle(centre, (dir, normal), radius_m, phi)
             }));
         }
     }
-    debug_assert_eq!(p.len(), n + 1);
-    Some(p)
+    // Always n + 1 (legs and loiters share out the n slots); `project` indexes every one.
+    (p.len() == n + 1).then_some(p)
 }
 
 /// The feasible trajectory closest to `waypoints` (sum of distances), subject to the
@@ -297,5 +340,52 @@ mod tests {
         s.horizon_s = 5.0;
         let ctx = Context::new(&s, Mission::from_scenario(&s));
         assert!(visit_waypoints(&ctx).is_none());
+    }
+
+    #[test]
+    fn degenerate_visits_are_flyable_and_never_hover() {
+        let base = far_nodes();
+        let at = |x: f64, y: f64| Vector2::new(x, y);
+        let mut cases: Vec<(&str, Scenario)> = Vec::new();
+        let mut case = |name, f: &dyn Fn(&mut Scenario)| {
+            let mut s = base.clone();
+            f(&mut s);
+            cases.push((name, s));
+        };
+        case("q0 = qF", &|s| s.final_xy_m = s.start_xy_m);
+        case("S = D", &|s| s.destination_xy_m = s.source_xy_m);
+        case("S 50 m from D", &|s| {
+            s.destination_xy_m = s.source_xy_m + at(50.0, 0.0)
+        });
+        case("S = q0", &|s| s.source_xy_m = s.start_xy_m);
+        case("D = qF", &|s| s.destination_xy_m = s.final_xy_m);
+        case("3 slots", &|s| s.horizon_s = 3.0);
+        case("a_max 0.1", &|s| s.a_max_mps2 = 0.1);
+        case("a_max 100", &|s| s.a_max_mps2 = 100.0);
+        case("10 s slots, a_max 20", &|s| {
+            s.slot_s = 10.0;
+            s.a_max_mps2 = 20.0;
+        });
+        case("all at one point", &|s| {
+            s.final_xy_m = s.start_xy_m;
+            s.source_xy_m = s.start_xy_m;
+            s.destination_xy_m = s.start_xy_m;
+        });
+        for (name, s) in &cases {
+            let ctx = Context::new(s, Mission::from_scenario(s));
+            let Some(p) = visit_waypoints(&ctx) else {
+                assert_eq!(*name, "3 slots", "no visit");
+                continue;
+            };
+            assert_eq!(p.len(), ctx.n() + 1, "{name}");
+            assert_eq!(p[0], s.start_xy_m, "{name}");
+            assert!((p[ctx.n()] - s.final_xy_m).norm() < 1e-9, "{name}");
+            for w in p.windows(2) {
+                assert!(w[0].x.is_finite() && w[0].y.is_finite(), "{name}");
+                let v = (w[1] - w[0]).norm() / s.slot_s;
+                assert!(v <= 0.95 * s.v_max_mps + 1e-9, "{name}: {v} m/s");
+                assert!(v > 1.0, "{name}: {v} m/s, a hover");
+            }
+        }
     }
 }

@@ -2,7 +2,8 @@
 //!
 //! - [`Design::Proposed`]: scheduling (P1.1), power (P1.2.2) and trajectory (P1.3.2) in
 //!   turn from the double-circular start (and, with `multi_start`, a 2-lap double circle and
-//!   straight flight), the best converged plan kept.
+//!   straight flight), the best converged plan kept; a cold plan with no secrecy from them
+//!   is planned again from a flight towards S and D.
 //! - [`Design::Dcf`] ("DCF/wo"): the double-circular trajectory (1 lap per circle, made
 //!   kinematically feasible) kept fixed; scheduling and powers optimised.
 //! - [`Design::Sf`] ("SF/w"): straight flight q0 -> qF at constant speed; scheduling and
@@ -346,7 +347,7 @@ fn multilevel_plan(
 fn multilevel_runs(
     ctx: &Context,
     f: usize,
-    (design, starts): (Design, StartSet),
+    (design, start_set): (Design, StartSet),
     (cbase, fbase): (&algorithm::RunOptions, &algorithm::RunOptions),
     (n_models, restart_iterations): (usize, u32),
     obs: &dyn Observer,
@@ -358,7 +359,7 @@ fn multilevel_runs(
         mission: &cm,
         factor: f,
         design,
-        starts,
+        start_set,
         options: cbase,
         restart_iterations,
     };
@@ -402,7 +403,7 @@ struct Coarse<'a> {
     factor: usize,
     design: Design,
     /// The starts every climb runs from.
-    starts: StartSet,
+    start_set: StartSet,
     options: &'a algorithm::RunOptions,
     /// Outer iterations of the restart of a converged climb; 0: no restart.
     restart_iterations: u32,
@@ -428,7 +429,7 @@ fn climb(
     let f = coarse.factor;
     let cctx = Context::new(coarse.scenario, coarse.mission.clone())
         .with_propulsion_samples(if sampled { f } else { 1 });
-    let starts = starts_with_step(&cctx, coarse.design, coarse.starts, step, obs)?;
+    let starts = starts_with_step(&cctx, coarse.design, coarse.start_set, step, obs)?;
     let level = format!("{} s slots, {model}", coarse.scenario.slot_s);
     let climbed = run_starts(&cctx, starts, coarse.options, &level, obs)?;
     if !climbed.run.converged || coarse.restart_iterations == 0 {
@@ -488,6 +489,9 @@ fn finish_on_mission_grid(
 /// grid when one divides the mission (`multilevel`), in parallel, carries each coarse
 /// model's best to the mission's grid and finishes the best ranked there. Plain Algorithm 1
 /// (`joint_step: false`), the benchmarks and warm replans run on the mission's grid only.
+/// A cold plan of the proposed design with no secrecy at all tries a second start
+/// ([`with_secrecy`]); a warm replan keeps to the plan it starts from (the engine's cold legs
+/// try it).
 pub fn plan_mission_observed(
     s: &Scenario,
     mission: &Mission,
@@ -512,11 +516,15 @@ pub fn plan_mission_observed(
             // A warm start is near an optimum, as a multilevel fine run is.
             run_starts(&ctx, vec![st], &near_optimum(&base), "", obs)?
         }
-        None => cold_plan(&ctx, design, StartSet::Usual, &base, obs)?,
+        None => {
+            let usual = cold_plan(&ctx, design, StartSet::Usual, &base, obs)?;
+            let first = finish(s, &ctx, mission, design, usual)?;
+            return Ok(with_secrecy(first, obs, || {
+                let visit = cold_plan(&ctx, design, StartSet::Visit, &base, obs)?;
+                finish(s, &ctx, mission, design, visit)
+            }));
+        }
     };
-    let finished = with_secrecy(design, finished, || {
-        cold_plan(&ctx, design, StartSet::Visit, &base, obs)
-    });
     finish(s, &ctx, mission, design, finished)
 }
 
@@ -545,33 +553,39 @@ fn cold_plan(
     }
 }
 
-/// A plan of the proposed design that ends with no secrecy at all is planned again by
-/// `retry` (from the flight over S and D, `StartSet::Visit`), and the better kept; its work
-/// adds the retry's. The usual starts circle near q0 and qF, and where S and D are far from
-/// both, Algorithm 1 cannot leave zero secrecy from them (`initial::visit_waypoints`). A
-/// plan with any secrecy, and the fixed-trajectory designs, are left as they are.
+/// A cold plan of the proposed design that ends with no secrecy at all is planned again by
+/// `retry` (from the flight towards S and D, `StartSet::Visit`), and the better plan kept;
+/// its work adds the retry's (a failed retry's, unknown, is not counted). The usual starts
+/// circle near q0 and qF, and where S and D are far from both, Algorithm 1 cannot leave zero
+/// secrecy from them (`initial::visit_waypoints`). A plan with any secrecy, the
+/// fixed-trajectory designs and a stopped plan (its result is not wanted) are left as they
+/// are.
 fn with_secrecy(
-    design: Design,
-    finished: Finished,
-    retry: impl FnOnce() -> Result<Finished, PlanError>,
-) -> Finished {
-    if design != Design::Proposed || finished.run.see_bits_per_joule > 0.0 {
-        return finished;
+    first: PlanOutcome,
+    obs: &dyn Observer,
+    retry: impl FnOnce() -> Result<PlanOutcome, PlanError>,
+) -> PlanOutcome {
+    if first.design != Design::Proposed
+        || first.evaluation.see_bits_per_joule > 0.0
+        || obs.stop_requested()
+    {
+        return first;
     }
     match retry() {
         Ok(again) => {
-            let slot_iterations = finished.slot_iterations + again.slot_iterations;
-            let better = if again.run.see_bits_per_joule > finished.run.see_bits_per_joule {
-                again
-            } else {
-                finished
-            };
-            Finished {
-                slot_iterations,
+            let equivalent_iterations = first.equivalent_iterations + again.equivalent_iterations;
+            let better =
+                if again.evaluation.see_bits_per_joule > first.evaluation.see_bits_per_joule {
+                    again
+                } else {
+                    first
+                };
+            PlanOutcome {
+                equivalent_iterations,
                 ..better
             }
         }
-        Err(_) => finished,
+        Err(_) => first,
     }
 }
 
@@ -580,7 +594,8 @@ fn with_secrecy(
 /// converged climb restarted only when `coarse_iterations` allows the whole climb,
 /// `max_iterations`) and `fine_iterations` on the mission's grid after it (0: the coarse plan
 /// carried over and repaired). With no coarse grid (or `joint_step: false`, which keeps to
-/// one grid), at most `fine_iterations` (at least one) on the mission's grid.
+/// one grid), at most `fine_iterations` (at least one) on the mission's grid. A plan with no
+/// secrecy at all tries the second start with the same caps ([`with_secrecy`]).
 pub fn plan_mission_capped(
     s: &Scenario,
     mission: &Mission,
@@ -632,10 +647,10 @@ pub fn plan_mission_capped(
             }
         }
     };
-    let finished = with_secrecy(design, capped_plan(StartSet::Usual)?, || {
-        capped_plan(StartSet::Visit)
-    });
-    finish(s, &ctx, mission, design, finished)
+    let first = finish(s, &ctx, mission, design, capped_plan(StartSet::Usual)?)?;
+    Ok(with_secrecy(first, obs, || {
+        finish(s, &ctx, mission, design, capped_plan(StartSet::Visit)?)
+    }))
 }
 
 /// The number of slots per coarse slot a cold plan of `slots` slots would use, if any.
