@@ -490,7 +490,7 @@ fn finish_on_mission_grid(
 /// model's best to the mission's grid and finishes the best ranked there. Plain Algorithm 1
 /// (`joint_step: false`), the benchmarks and warm replans run on the mission's grid only.
 /// A cold plan of the proposed design with no secrecy at all tries a second start
-/// ([`with_secrecy`]); a warm replan keeps to the plan it starts from (the engine's cold legs
+/// (`with_secrecy`); a warm replan keeps to the plan it starts from (the engine's cold legs
 /// try it).
 pub fn plan_mission_observed(
     s: &Scenario,
@@ -595,7 +595,7 @@ fn with_secrecy(
 /// `max_iterations`) and `fine_iterations` on the mission's grid after it (0: the coarse plan
 /// carried over and repaired). With no coarse grid (or `joint_step: false`, which keeps to
 /// one grid), at most `fine_iterations` (at least one) on the mission's grid. A plan with no
-/// secrecy at all tries the second start with the same caps ([`with_secrecy`]).
+/// secrecy at all tries the second start with the same caps (`with_secrecy`).
 pub fn plan_mission_capped(
     s: &Scenario,
     mission: &Mission,
