@@ -110,53 +110,13 @@ pub fn visit_waypoints(ctx: &Context) -> Option<Vec<Vector2<f64>>> {
     let s = ctx.scenario;
     let n = ctx.n();
     let dt = s.slot_s;
-    let (q0, qf) = (ctx.mission.start_xy_m, ctx.mission.final_xy_m);
+    let q0 = ctx.mission.start_xy_m;
     let fastest_mps = s.v_max_mps * 0.95;
     // A slot of rounding per leg.
-    let flyable_m = fastest_mps * n.saturating_sub(3) as f64 * dt;
-    let towards = |node: Vector2<f64>, alpha: f64| {
-        if alpha >= 1.0 {
-            return node;
-        }
-        let d = qf - q0;
-        let t = if d.norm_squared() > 0.0 {
-            ((node - q0).dot(&d) / d.norm_squared()).clamp(0.0, 1.0)
-        } else {
-            0.0
-        };
-        let foot = q0 + d * t;
-        foot + (node - foot) * alpha
-    };
-    let legs_at = |alpha: f64| {
-        let (a, b) = (
-            towards(s.source_xy_m, alpha),
-            towards(s.destination_xy_m, alpha),
-        );
-        [(q0, a), (a, b), (b, qf)]
-    };
-    let length_m = |alpha: f64| -> f64 { legs_at(alpha).iter().map(|(a, b)| (b - a).norm()).sum() };
-    if length_m(0.0) > flyable_m {
-        return None;
-    }
-    // The turning points are affine in alpha, so the length is convex in it, and within
-    // reach at 0: bisect for the largest alpha in reach.
-    let alpha = if length_m(1.0) <= flyable_m {
-        1.0
-    } else {
-        let (mut lo, mut hi) = (0.0, 1.0);
-        for _ in 0..40 {
-            let mid = 0.5 * (lo + hi);
-            if length_m(mid) <= flyable_m {
-                lo = mid;
-            } else {
-                hi = mid;
-            }
-        }
-        lo
-    };
-    let legs = legs_at(alpha);
+    let legs = visit_legs(ctx, fastest_mps * n.saturating_sub(3) as f64 * dt)?;
     let leg_m: Vec<f64> = legs.iter().map(|(a, b)| (b - a).norm()).collect();
-    let needed_mps = length_m(alpha) / (n.saturating_sub(3).max(1) as f64 * dt);
+    let total_m: f64 = leg_m.iter().sum();
+    let needed_mps = total_m / (n.saturating_sub(3).max(1) as f64 * dt);
     let speed_mps = min_power_speed_mps(s).max(needed_mps).min(fastest_mps);
     let mut leg_slots: Vec<usize> = leg_m
         .iter()
@@ -188,7 +148,6 @@ pub fn visit_waypoints(ctx: &Context) -> Option<Vec<Vector2<f64>>> {
             loiter[node] = 0;
         }
     }
-    let total_m: f64 = leg_m.iter().sum();
     if unused > 0 && total_m > 0.0 {
         let mut given = 0;
         for (slots, l) in leg_slots.iter_mut().zip(&leg_m) {
@@ -223,6 +182,53 @@ pub fn visit_waypoints(ctx: &Context) -> Option<Vec<Vector2<f64>>> {
     }
     // Always n + 1 (legs and loiters share out the n slots); `project` indexes every one.
     (p.len() == n + 1).then_some(p)
+}
+
+/// The legs q0 -> S -> D -> qF of [`visit_waypoints`], their turning points pulled from S and
+/// D towards their closest points on q0 -> qF as little as keeps the route within
+/// `flyable_m`; `None` when even the fully pulled route is longer.
+fn visit_legs(ctx: &Context, flyable_m: f64) -> Option<[(Vector2<f64>, Vector2<f64>); 3]> {
+    let s = ctx.scenario;
+    let (q0, qf) = (ctx.mission.start_xy_m, ctx.mission.final_xy_m);
+    let towards = |node: Vector2<f64>, alpha: f64| {
+        if alpha >= 1.0 {
+            return node;
+        }
+        let d = qf - q0;
+        let t = if d.norm_squared() > 0.0 {
+            ((node - q0).dot(&d) / d.norm_squared()).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        let foot = q0 + d * t;
+        foot + (node - foot) * alpha
+    };
+    let legs_at = |alpha: f64| {
+        let (a, b) = (
+            towards(s.source_xy_m, alpha),
+            towards(s.destination_xy_m, alpha),
+        );
+        [(q0, a), (a, b), (b, qf)]
+    };
+    let length_m = |alpha: f64| -> f64 { legs_at(alpha).iter().map(|(a, b)| (b - a).norm()).sum() };
+    if length_m(0.0) > flyable_m {
+        return None;
+    }
+    if length_m(1.0) <= flyable_m {
+        return Some(legs_at(1.0));
+    }
+    // The turning points are affine in alpha, so the length is convex in it, and within
+    // reach at 0: bisect for the largest alpha in reach.
+    let (mut lo, mut hi) = (0.0, 1.0);
+    for _ in 0..40 {
+        let mid = 0.5 * (lo + hi);
+        if length_m(mid) <= flyable_m {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    Some(legs_at(lo))
 }
 
 /// The feasible trajectory closest to `waypoints` (sum of distances), subject to the

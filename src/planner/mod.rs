@@ -506,26 +506,28 @@ pub fn plan_mission_observed(
             && validate_with(s, p, mission.final_velocity_mps).is_empty()
     });
     let base = run_options(s, design);
-    let finished = match warm_start {
-        Some(p) => {
-            let st = Start {
-                name: "warm (current plan)".to_string(),
-                iterate: Iterate::from_plan(p),
-                step: base.step,
-            };
-            // A warm start is near an optimum, as a multilevel fine run is.
-            run_starts(&ctx, vec![st], &near_optimum(&base), "", obs)?
-        }
-        None => {
-            let usual = cold_plan(&ctx, design, StartSet::Usual, &base, obs)?;
-            let first = finish(s, &ctx, mission, design, usual)?;
-            return Ok(with_secrecy(first, obs, || {
-                let visit = cold_plan(&ctx, design, StartSet::Visit, &base, obs)?;
-                finish(s, &ctx, mission, design, visit)
-            }));
-        }
+    if let Some(p) = warm_start {
+        let st = Start {
+            name: "warm (current plan)".to_string(),
+            iterate: Iterate::from_plan(p),
+            step: base.step,
+        };
+        // A warm start is near an optimum, as a multilevel fine run is.
+        let warm = run_starts(&ctx, vec![st], &near_optimum(&base), "", obs)?;
+        return finish(s, &ctx, mission, design, warm);
+    }
+    let cold = |set| {
+        finish(
+            s,
+            &ctx,
+            mission,
+            design,
+            cold_plan(&ctx, design, set, &base, obs)?,
+        )
     };
-    finish(s, &ctx, mission, design, finished)
+    Ok(with_secrecy(cold(StartSet::Usual)?, obs, || {
+        cold(StartSet::Visit)
+    }))
 }
 
 /// A cold plan from the starts of `set`: on a coarse grid first when the design is the
@@ -778,7 +780,7 @@ fn finish(
     })
 }
 
-/// The start that flies over S and D, if the horizon allows it.
+/// The start towards S and D (`initial::visit_waypoints`), if any such route can be flown.
 fn visit_start(ctx: &Context, obs: &dyn Observer) -> Result<Option<(String, Iterate)>, PlanError> {
     let Some(w) = initial::visit_waypoints(ctx) else {
         return Ok(None);
