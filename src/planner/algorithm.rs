@@ -54,6 +54,9 @@ pub struct RunOptions {
     pub gap_start: f64,
     /// Power SCA steps (P1.2.2) per outer iteration, at most.
     pub power_steps: usize,
+    /// Power SCA steps per outer iteration once the run has stalled (gained less than
+    /// `tolerance`), if more than `power_steps`: the run converges only on a stall with these.
+    pub power_steps_to_converge: usize,
     /// Cones of the joint step (module `cones`).
     pub cones: Cones,
     /// Whether the joint step's momentum survives a change of schedule (see
@@ -371,6 +374,7 @@ pub fn run(
     report(0, see);
     let mut iterations = 0;
     let mut gap = opts.gap_start.max(GAP_TOL_END);
+    let mut power_steps = opts.power_steps;
     let mut rejected_schedules = 0u32;
     let mut beta = 0.0;
     let mut momentum_base: Option<Iterate> = None;
@@ -386,7 +390,7 @@ pub fn run(
                 schedule: try_schedule,
                 ..blocks
             };
-            let cand = schedule_and_power(ctx, &mut sol, &cur, (first, opts.power_steps), obs)?;
+            let cand = schedule_and_power(ctx, &mut sol, &cur, (first, power_steps), obs)?;
             let new_schedule = cand.lambda != cur.lambda;
             let improved = accept_best(ctx, &mut cur, &mut see, vec![cand], obs);
             if try_schedule {
@@ -403,8 +407,7 @@ pub fn run(
                     schedule: false,
                     ..blocks
                 };
-                let cand =
-                    schedule_and_power(ctx, &mut sol, &cur, (only_power, opts.power_steps), obs)?;
+                let cand = schedule_and_power(ctx, &mut sol, &cur, (only_power, power_steps), obs)?;
                 accept_best(ctx, &mut cur, &mut see, vec![cand], obs);
             }
         }
@@ -462,17 +465,22 @@ pub fn run(
         report(iterations, see);
         let gain = (see - before) / before.abs().max(1e-300);
         // The parameter's rule: an outer iteration gaining less than `tolerance`, whatever its
-        // steps were (a skipped LP, a rejected extrapolation). Confirming such a stall with a
-        // full iteration was measured: about twice the time for at most 0.2 % more SEE.
+        // steps were (a skipped LP, a rejected extrapolation). Confirming every such stall
+        // with a whole iteration was measured: about twice the time for at most 0.2 % more SEE.
         if before.is_finite() && gain < opts.tolerance {
-            // Coarse-to-fine: a stalled step may only be an inexact solve; converge only at
-            // the tightest solver accuracy.
-            if gap <= GAP_TOL_END {
+            let more_power = power_steps < opts.power_steps_to_converge;
+            if gap <= GAP_TOL_END && !more_power {
                 converged = true;
                 break;
             }
-            gap = (gap * 1e-2).max(GAP_TOL_END);
-            sol.set_gap(gap);
+            // A stalled step may only be an inexact solve, or one power step per iteration
+            // may have moved the powers too little: converge only at the tightest solver
+            // accuracy with every power step.
+            power_steps = power_steps.max(opts.power_steps_to_converge);
+            if gap > GAP_TOL_END {
+                gap = (gap * 1e-2).max(GAP_TOL_END);
+                sol.set_gap(gap);
+            }
         }
     }
     Ok(RunResult {
@@ -488,6 +496,7 @@ pub fn run(
 mod tests {
     use super::*;
     use crate::planner::context::Trajectory;
+    use crate::planner::observe::Silent;
     use nalgebra::Vector2;
 
     fn iterate(x: f64, lambda: f64) -> Iterate {
@@ -502,6 +511,86 @@ mod tests {
             pr_w: vec![x; 2],
             lambda: vec![lambda; 2],
         }
+    }
+
+    /// Counts the power solves of each outer iteration.
+    struct PowerSolves(std::sync::Mutex<(usize, Vec<usize>)>);
+
+    impl Observer for PowerSolves {
+        fn begin(&self, work: Work) {
+            if work == Work::Step(Subproblem::Power) {
+                self.0.lock().unwrap().0 += 1;
+            }
+        }
+        fn progress(&self, p: &Progress<'_>) {
+            let mut counts = self.0.lock().unwrap();
+            if p.iteration > 0 {
+                let n = std::mem::take(&mut counts.0);
+                counts.1.push(n);
+            }
+        }
+    }
+
+    #[test]
+    fn a_run_of_one_power_step_converges_only_on_a_stall_with_two() {
+        use crate::model::Scenario;
+        use crate::planner::{mission::Mission, starts_with_step, Design, StartSet};
+        // A short mission (60 slots, 1.2 km apart), as in the planner's integration tests.
+        let mut s = Scenario::paper();
+        s.horizon_s = 60.0;
+        s.start_xy_m = Vector2::new(-600.0, -200.0);
+        s.final_xy_m = Vector2::new(600.0, -200.0);
+        s.source_xy_m = Vector2::new(-500.0, 0.0);
+        s.destination_xy_m = Vector2::new(500.0, 0.0);
+        s.eavesdroppers_xy_m = vec![Vector2::new(200.0, -200.0)];
+        let ctx = Context::new(&s, Mission::from_scenario(&s));
+        let start = starts_with_step(
+            &ctx,
+            Design::Proposed,
+            StartSet::Usual,
+            Step5::Joint,
+            &Silent,
+        )
+        .expect("a start")
+        .remove(0)
+        .iterate;
+        let opts = RunOptions {
+            blocks: Blocks {
+                schedule: true,
+                power: true,
+                trajectory: true,
+            },
+            step: Step5::Joint,
+            max_iterations: 500,
+            tolerance: 1e-5,
+            gap_start: 1e-6,
+            power_steps: 1,
+            power_steps_to_converge: POWER_STEPS,
+            cones: Cones::Symmetric,
+            momentum_across_schedules: true,
+            kkt_refinement: false,
+            name: "test".into(),
+        };
+        let counter = PowerSolves(std::sync::Mutex::new((0, Vec::new())));
+        let r = run(&ctx, start, &opts, &counter).expect("a run");
+        assert!(r.converged, "{:?}", r.history);
+        let solves = counter.0.into_inner().unwrap().1;
+        // One power step per power block (two blocks when a new schedule is rejected) up to
+        // the first stall, two after it: the run does not end there.
+        let h = &r.history;
+        let first_stall = (1..h.len())
+            .find(|&k| (h[k] - h[k - 1]) / h[k - 1].abs() < opts.tolerance)
+            .expect("a stall");
+        assert!(
+            first_stall < r.history.len() - 1,
+            "the first stall ended the run"
+        );
+        assert!(solves[..first_stall].iter().all(|&n| n <= 2), "{solves:?}");
+        assert!(solves[..first_stall].contains(&1), "{solves:?}");
+        assert!(
+            solves[first_stall..].iter().all(|&n| n == 2 || n == 4),
+            "{solves:?}, first stall {first_stall}"
+        );
     }
 
     #[test]

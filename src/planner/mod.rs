@@ -245,9 +245,12 @@ fn best_of(results: Vec<(String, Result<Finished, PlanError>)>) -> Result<Finish
 const COARSE_TOLERANCE_FACTOR: f64 = 10.0;
 /// Gap tolerance of the fine grid's first solves after a coarse start.
 const FINE_GAP_START: f64 = 1e-6;
-/// Power steps per outer iteration on the fine grid after a coarse start. Its joint step
-/// moves the powers too, exactly in the D link, so a second power step gained nothing
-/// measurable (SEE equal to 4 digits at T = 100, 300, 450 s) and cost 9-20 % of the time.
+/// Power steps per outer iteration on the fine grid after a coarse start, until the run
+/// first stalls. Its joint step moves the powers too, exactly in the D link, so a second
+/// power step gained little while the run climbs and cost 9-20 % of the time. But one power
+/// step can stall a run that still climbs with two (T = 450 s: at 16.05 kbit/J, then on to
+/// 16.20), so the run goes on with [`algorithm::POWER_STEPS`] once it stalls and converges
+/// only on a stall with them (`docs/DESIGN.md`, multilevel start).
 const FINE_POWER_STEPS: usize = 1;
 
 /// Cones of the fine run's joint step. Near an optimum the second-order form's shorter
@@ -258,14 +261,15 @@ const FINE_POWER_STEPS: usize = 1;
 const FINE_CONES: Cones = Cones::Symmetric;
 
 /// The outer iteration of a run that starts near an optimum (a multilevel fine run, a warm
-/// replan) with the joint step: one power step, and the joint step in second-order cones.
-/// Plain Algorithm 1 keeps its own.
+/// replan) with the joint step: one power step until the run first stalls, then two, and
+/// the joint step in second-order cones. Plain Algorithm 1 keeps its own.
 fn near_optimum(base: &algorithm::RunOptions) -> algorithm::RunOptions {
     if base.step != Step5::Joint {
         return base.clone();
     }
     algorithm::RunOptions {
         power_steps: FINE_POWER_STEPS,
+        power_steps_to_converge: algorithm::POWER_STEPS,
         cones: FINE_CONES,
         ..base.clone()
     }
@@ -730,6 +734,7 @@ fn run_options(s: &Scenario, design: Design) -> algorithm::RunOptions {
         tolerance: s.tolerance,
         gap_start: algorithm::GAP_TOL_START,
         power_steps: algorithm::POWER_STEPS,
+        power_steps_to_converge: algorithm::POWER_STEPS,
         cones: Cones::Exact,
         momentum_across_schedules: false,
         // The default design's solves skip Clarabel's iterative refinement (`docs/DESIGN.md`,
