@@ -48,11 +48,12 @@ pub struct RunOptions {
     pub blocks: Blocks,
     pub step: Step5,
     pub max_iterations: u32,
-    /// Stop when an outer iteration gains less than this (relative), at the tightest gap.
+    /// Stop when an outer iteration gains less than this (relative), at the tightest gap and
+    /// with `power_steps_to_converge` power steps.
     pub tolerance: f64,
     /// Gap tolerance of the first conic solves.
     pub gap_start: f64,
-    /// Power SCA steps (P1.2.2) per outer iteration, at most.
+    /// Power SCA steps (P1.2.2) per outer iteration, at most, until the run first stalls.
     pub power_steps: usize,
     /// Power SCA steps per outer iteration once the run has stalled (gained less than
     /// `tolerance`), if more than `power_steps`: the run converges only on a stall with these.
@@ -347,8 +348,8 @@ fn extrapolated(cur: &Iterate, prev: &Iterate, beta: f64) -> Iterate {
 }
 
 /// Runs Algorithm 1 (or the blocks asked for) from `start` until the relative SEE gain of an
-/// outer iteration is below the tolerance at the tightest solver accuracy, or the iteration
-/// cap is reached. The SEE never drops: every step is accepted only if the model's SEE of the
+/// outer iteration is below the tolerance at the tightest solver accuracy and with every
+/// power step, or the iteration cap is reached. The SEE never drops: every step is accepted only if the model's SEE of the
 /// repaired, valid candidate is higher.
 pub fn run(
     ctx: &Context,
@@ -563,7 +564,9 @@ mod tests {
             step: Step5::Joint,
             max_iterations: 500,
             tolerance: 1e-5,
-            gap_start: 1e-6,
+            // At the tightest gap from the start: the first stall would end the run, were it
+            // not for the power steps.
+            gap_start: GAP_TOL_END,
             power_steps: 1,
             power_steps_to_converge: POWER_STEPS,
             cones: Cones::Symmetric,

@@ -246,11 +246,12 @@ const COARSE_TOLERANCE_FACTOR: f64 = 10.0;
 /// Gap tolerance of the fine grid's first solves after a coarse start.
 const FINE_GAP_START: f64 = 1e-6;
 /// Power steps per outer iteration on the fine grid after a coarse start, until the run
-/// first stalls. Its joint step moves the powers too, exactly in the D link, so a second
-/// power step gained little while the run climbs and cost 9-20 % of the time. But one power
-/// step can stall a run that still climbs with two (T = 450 s: at 16.05 kbit/J, then on to
-/// 16.20), so the run goes on with [`algorithm::POWER_STEPS`] once it stalls and converges
-/// only on a stall with them (`docs/DESIGN.md`, multilevel start).
+/// first stalls (where its solves tighten to the final gap). Its joint step moves the powers
+/// too, exactly in the D link, so a second power step gained little while the run climbs and
+/// cost 9-20 % of the time. But one power step can leave a run at a stall where it still
+/// climbs with two (T = 450 s: at 16.05 kbit/J, then on to 16.20), so from its first stall
+/// the run takes [`algorithm::POWER_STEPS`] and converges only on a stall with them
+/// (`docs/DESIGN.md`, multilevel start).
 const FINE_POWER_STEPS: usize = 1;
 
 /// Cones of the fine run's joint step. Near an optimum the second-order form's shorter
@@ -702,7 +703,8 @@ fn starts_with_step(
 
 /// The proposed design on the mission's own grid only, from the usual starts (no coarse
 /// grid): what `bench` times per outer iteration. With the joint step its iterations are
-/// the fine run's (one power step, second-order cones); plain Algorithm 1's are its own.
+/// the fine run's (one power step until a stall, second-order cones); plain Algorithm 1's
+/// are its own.
 pub fn plan_single_grid(s: &Scenario, obs: &dyn Observer) -> Result<PlanOutcome, PlanError> {
     let mission = Mission::from_scenario(s);
     let ctx = Context::new(s, mission.clone());
