@@ -349,8 +349,8 @@ fn extrapolated(cur: &Iterate, prev: &Iterate, beta: f64) -> Iterate {
 
 /// Runs Algorithm 1 (or the blocks asked for) from `start` until the relative SEE gain of an
 /// outer iteration is below the tolerance at the tightest solver accuracy and with every
-/// power step, or the iteration cap is reached. The SEE never drops: every step is accepted only if the model's SEE of the
-/// repaired, valid candidate is higher.
+/// power step, or the iteration cap is reached. The SEE never drops: every step is accepted
+/// only if the model's SEE of the repaired, valid candidate is higher.
 pub fn run(
     ctx: &Context,
     start: Iterate,
@@ -584,10 +584,7 @@ mod tests {
         let first_stall = (1..h.len())
             .find(|&k| (h[k] - h[k - 1]) / h[k - 1].abs() < opts.tolerance)
             .expect("a stall");
-        assert!(
-            first_stall < r.history.len() - 1,
-            "the first stall ended the run"
-        );
+        assert!(first_stall < h.len() - 1, "the first stall ended the run");
         assert!(solves[..first_stall].iter().all(|&n| n <= 2), "{solves:?}");
         assert!(solves[..first_stall].contains(&1), "{solves:?}");
         assert!(
