@@ -346,14 +346,15 @@ fn a_converged_coarse_climb_is_restarted_from_its_trajectory_and_the_better_fini
         .filter(|p| p.run.starts_with("restart of "))
         .map(|p| p.run.as_str())
         .collect();
-    // One per chain (two without `multi_start`), on the coarse grid, capped.
+    // One per chain (two without `multi_start`), on the coarse grid, capped at 8 outer
+    // iterations.
     assert_eq!(restarts.len(), 2, "{restarts:?}");
     let mut climbed_past = 0;
     let mut betters = Vec::new();
     for run in &restarts {
         let points: Vec<_> = history.iter().filter(|p| p.run == *run).collect();
         assert!(points.iter().all(|p| p.slots < s.slots()), "{run}");
-        assert!(points.iter().all(|p| p.iteration <= 15), "{run}");
+        assert!(points.iter().all(|p| p.iteration <= 8), "{run}");
         let climb = run.trim_start_matches("restart of ");
         // From the climb's trajectory with even powers, not from the climb's start (the
         // double circle) nor from its end.
@@ -384,7 +385,7 @@ fn a_converged_coarse_climb_is_restarted_from_its_trajectory_and_the_better_fini
         &fine[0]
     };
     assert_eq!(&out.start, best, "{fine:?}");
-    // On the paper's scenario a restart climbs past its climb (T = 100 s: 15.50 to 16.43
+    // On the paper's scenario a restart climbs past its climb (T = 100 s: 15.54 to 16.41
     // kbit/J on the coarse grid), and the plan is finished from one.
     assert!(climbed_past > 0);
     assert!(out.start.contains("restart of"), "{}", out.start);

@@ -415,8 +415,10 @@ struct Coarse<'a> {
 }
 
 /// Outer iterations of a coarse restart, at most (see [`climb`]). It gains most in its first
-/// few (T = 300 s: 16.46 of 16.52 kbit/J after 7), and the mission's grid finishes the job.
-const RESTART_ITERATIONS: u32 = 15;
+/// few (T = 300 s: 16.48 kbit/J after 8, 16.51 after 15), and the mission's grid finishes the
+/// job: with 8 instead of 15 the paper's scenario planned within 0.1 %, 10-27 % faster at
+/// T = 100 and 300 s (`docs/DESIGN.md`, multilevel start).
+const RESTART_ITERATIONS: u32 = 8;
 
 /// One coarse model's climb of a multilevel plan: every start on the coarse grid with
 /// `model`, the best restarted once (if it converged) and the better of the two returned.
