@@ -355,6 +355,9 @@ fn a_converged_coarse_climb_is_restarted_from_its_trajectory_and_the_better_fini
         let points: Vec<_> = history.iter().filter(|p| p.run == *run).collect();
         assert!(points.iter().all(|p| p.slots < s.slots()), "{run}");
         assert!(points.iter().all(|p| p.iteration <= 8), "{run}");
+        // Both restarts still climb at their cap here (16.41 and 16.20 kbit/J after 8): the cap
+        // is what ends them.
+        assert_eq!(points.iter().map(|p| p.iteration).max(), Some(8), "{run}");
         let climb = run.trim_start_matches("restart of ");
         // From the climb's trajectory with even powers, not from the climb's start (the
         // double circle) nor from its end.

@@ -416,8 +416,9 @@ struct Coarse<'a> {
 
 /// Outer iterations of a coarse restart, at most (see [`climb`]). It gains most in its first
 /// few (T = 300 s: 16.48 kbit/J after 8, 16.51 after 15), and the mission's grid finishes the
-/// job: with 8 instead of 15 the paper's scenario planned within 0.1 %, 10-27 % faster at
-/// T = 100 and 300 s (`docs/DESIGN.md`, multilevel start).
+/// job: with 8 instead of 15 the paper's scenario planned within 0.15 %, 10-27 % faster at
+/// T = 100 and 300 s (`docs/DESIGN.md`, multilevel start). The anytime coarse leg's restart
+/// takes the same cap.
 const RESTART_ITERATIONS: u32 = 8;
 
 /// One coarse model's climb of a multilevel plan: every start on the coarse grid with
@@ -427,7 +428,8 @@ const RESTART_ITERATIONS: u32 = 8;
 /// a start does. A climb can end with slots whose powers are near zero: there the power step,
 /// linearised at that point, and the trajectory, whose rates do not depend on its position
 /// without power, both stand still. From even powers the same trajectory climbs past it
-/// (T = 300 s: 15.95 to 16.52 kbit/J on the coarse grid, 15.40 to 15.94 finished).
+/// (T = 300 s, measured with 15 restart iterations: 15.95 to 16.52 kbit/J on the coarse grid,
+/// 15.40 to 15.94 finished).
 fn climb(
     coarse: &Coarse,
     (model, sampled, step): (&str, bool, Step5),
