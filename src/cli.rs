@@ -841,7 +841,7 @@ fn bench_replan(iterations: Option<u32>) -> Result<(), CliError> {
         s.horizon_s
     );
     outln!(
-        "{:>8} {:>10} {:>12} {:>8} {:>12} {:>12} {:>12} {:>8}",
+        "{:>8} {:>10} {:>12} {:>8} {:>12} {:>12} {:>12} {:>8}  warm plan from",
         "at slot",
         "remaining",
         "warm (s)",
@@ -855,7 +855,7 @@ fn bench_replan(iterations: Option<u32>) -> Result<(), CliError> {
         let r = crate::bench::warm_replan(&s, at, 100.0, cap)
             .map_err(|e| CliError::Other(e.to_string()))?;
         outln!(
-            "{:>8} {:>10} {:>12.3} {:>8} {:>12.3} {:>12.3} {:>12.3} {:>8.4}",
+            "{:>8} {:>10} {:>12.3} {:>8} {:>12.3} {:>12.3} {:>12.3} {:>8.4}  {}",
             r.at_slot,
             r.remaining_slots,
             r.warm_time_s,
@@ -863,7 +863,8 @@ fn bench_replan(iterations: Option<u32>) -> Result<(), CliError> {
             r.warm_bits_per_joule / 1e3,
             r.cold_time_s,
             r.cold_bits_per_joule / 1e3,
-            r.ratio
+            r.ratio,
+            r.warm_start
         );
     }
     Ok(())

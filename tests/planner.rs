@@ -4,7 +4,7 @@ use nalgebra::Vector2;
 use relay_planner::model::validate::validate;
 use relay_planner::model::{evaluate, Scenario};
 use relay_planner::output::ConvergencePoint;
-use relay_planner::planner::{plan, Design};
+use relay_planner::planner::{plan, Design, Silent};
 
 /// A short mission (60 slots, 1.2 km apart) that plans in a few seconds.
 fn short() -> Scenario {
@@ -435,7 +435,7 @@ fn far_from_the_ground_nodes() -> Scenario {
 
 #[test]
 fn a_plan_with_no_secrecy_from_the_double_circle_flies_over_the_ground_nodes() {
-    use relay_planner::planner::{plan_mission_capped, plan_mission_observed, Mission, Silent};
+    use relay_planner::planner::{plan_mission_capped, plan_mission_observed, Mission};
     use relay_planner::profile::Profile;
     let s = far_from_the_ground_nodes();
     let m = Mission::from_scenario(&s);
@@ -480,4 +480,88 @@ fn a_plan_with_no_secrecy_from_the_double_circle_flies_over_the_ground_nodes() {
     let warm = relay_planner::planner::plan_mission_warm(&s, &m, Design::Proposed, Some(&dcf.plan))
         .expect("warm replan");
     assert_eq!(warm.start, "warm (current plan)");
+}
+
+#[test]
+fn a_warm_replan_also_climbs_on_the_coarse_grid_and_the_better_is_kept() {
+    use relay_planner::planner::{plan_mission_observed, Mission};
+    use relay_planner::profile::Profile;
+    // `bench`'s replan: T = 300 s, the eavesdropper moved 100 m, the remaining 290 slots (58
+    // coarse slots of 5 s) replanned from slot 10 of the plan being flown, capped at 5.
+    let s = Scenario::paper();
+    let first = plan(&s, Design::Proposed).expect("plans");
+    let (p, at) = (&first.plan, 10);
+    let n = p.slots();
+    let mission = Mission {
+        slots: n - at,
+        start_xy_m: p.position_m[at],
+        start_velocity_mps: Some(p.velocity_mps[at]),
+        final_xy_m: s.final_xy_m,
+        final_velocity_mps: Some(p.velocity_mps[n]),
+        initial_buffer_bits: first.evaluation.slots[at - 1].buffer_bits,
+    };
+    let mut moved = s.clone();
+    moved.eavesdroppers_xy_m[0] += Vector2::new(100.0, 0.0);
+    moved.horizon_s = mission.slots as f64 * s.slot_s;
+    moved.start_xy_m = mission.start_xy_m;
+    let cold = plan_mission_observed(&moved, &mission, Design::Proposed, None, &Silent)
+        .expect("cold plan");
+    moved.max_iterations = s.replan_max_iterations;
+    assert_eq!(moved.max_iterations, 5);
+    let rest = p.tail(at, mission.initial_buffer_bits);
+    let profile = Profile::new();
+    let warm = plan_mission_observed(&moved, &mission, Design::Proposed, Some(&rest), &profile)
+        .expect("warm replan");
+    let history = profile.history();
+    let last_of = |run: &str| {
+        history
+            .iter()
+            .filter(|p| p.run == run)
+            .last()
+            .map(|p| (p.iteration, p.slots, p.see_bits_per_joule))
+            .unwrap_or_else(|| panic!("no run '{run}'"))
+    };
+    let (plain_it, plain_slots, plain) = last_of("warm (current plan)");
+    let (coarse_it, coarse_slots, _) = last_of("warm (current plan) (5 s slots)");
+    let via_coarse = "fine, from warm (current plan) (5 s slots)";
+    let (fine_it, fine_slots, fine) = last_of(via_coarse);
+    assert!(
+        plain_it <= 5 && plain_slots == 290,
+        "{plain_it} on {plain_slots}"
+    );
+    assert!(
+        coarse_it <= 10 && coarse_slots == 58,
+        "{coarse_it} on {coarse_slots}"
+    );
+    // 10 coarse iterations count 10 * 58 / 290 = 2, so 3 are left of the cap.
+    assert!(
+        fine_it <= 3 && fine_slots == 290,
+        "{fine_it} on {fine_slots}"
+    );
+    assert!(
+        warm.equivalent_iterations <= 5.0 + 1e-9,
+        "{}",
+        warm.equivalent_iterations
+    );
+    // The better of the two is the plan (up to the rounding of speeds to their limits), here
+    // the one through the coarse grid; the warm run stalls near the plan it starts from.
+    let see = warm.evaluation.see_bits_per_joule;
+    assert!(
+        (see - plain.max(fine)).abs() <= 1e-9 * see,
+        "{see} against {plain}, {fine}"
+    );
+    assert_eq!(warm.start, via_coarse);
+    assert!(fine > plain, "{fine} against {plain}");
+    // Item 3 of the planner's targets: within 0.5 % of a cold plan of the remaining slots.
+    let cold_see = cold.evaluation.see_bits_per_joule;
+    assert!(see >= 0.995 * cold_see, "warm {see}, cold {cold_see}");
+    // What the engine judges a leg's gain against: the plan it started from.
+    assert_eq!(
+        warm.start_see_bits_per_joule,
+        evaluate(&moved, &rest).see_bits_per_joule
+    );
+    assert!(see >= warm.start_see_bits_per_joule);
+    let again = plan_mission_observed(&moved, &mission, Design::Proposed, Some(&rest), &Silent)
+        .expect("warm replan");
+    assert_eq!(again.plan, warm.plan, "same inputs, same plan");
 }

@@ -147,6 +147,9 @@ pub struct ReplanRow {
     pub warm_time_s: f64,
     pub warm_iterations: u32,
     pub warm_bits_per_joule: f64,
+    /// The run the warm replan's plan came from (the warm run, or its run through the
+    /// coarse grid).
+    pub warm_start: String,
     pub cold_time_s: f64,
     pub cold_bits_per_joule: f64,
     /// Warm over cold.
@@ -204,6 +207,7 @@ pub fn warm_replan(
         warm_time_s,
         warm_iterations: warm.iterations,
         warm_bits_per_joule: warm.evaluation.see_bits_per_joule,
+        warm_start: warm.start.clone(),
         cold_time_s,
         cold_bits_per_joule: cold.evaluation.see_bits_per_joule,
         ratio: warm.evaluation.see_bits_per_joule / cold.evaluation.see_bits_per_joule,

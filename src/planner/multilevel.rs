@@ -8,12 +8,18 @@
 //! stay within their limits between them (|v| is convex along a straight line in v). Powers
 //! and receive fractions are held per coarse slot, so budgets hold as averages; the repair
 //! then makes causality exact on the fine grid.
+//!
+//! A warm replan goes the other way first ([`restrict`]): the plan being flown, carried to the
+//! coarse grid, climbs there for a few iterations and comes back.
 
 use nalgebra::Vector2;
 
 use super::context::{Context, Iterate, Trajectory};
+use super::initial::project;
 use super::mission::Mission;
+use super::observe::Observer;
 use super::repair::repair;
+use super::PlanError;
 use crate::model::{energy::propulsion_power_w, Scenario};
 
 /// Fewest slots a coarse grid may have: below this the double circle does not fit.
@@ -77,6 +83,39 @@ pub fn transfer(fine: &Context, coarse: &Iterate, f: usize) -> Iterate {
     let mut it = refine(fine, coarse, f);
     repair(fine, &mut it);
     it
+}
+
+/// An iterate of the fine grid carried to the grid of `coarse`, `f` fine slots per coarse
+/// slot: the coarse path closest to its positions at the coarse slot boundaries
+/// ([`project`]: the coarse kinematics cannot follow the fine accelerations exactly), with
+/// its powers and receive fractions averaged over each coarse slot, so the average-power
+/// budgets hold as they did. The run from it repairs causality.
+pub fn restrict(
+    coarse: &Context,
+    fine: &Iterate,
+    f: usize,
+    obs: &dyn Observer,
+) -> Result<Iterate, PlanError> {
+    let nc = coarse.n();
+    if f == 0 || fine.ps_w.len() != nc * f || fine.traj.q.len() != nc * f + 1 {
+        return Err(PlanError::NoValidPlan(format!(
+            "a plan of {} slots is not {nc} coarse slots of {f}",
+            fine.ps_w.len()
+        )));
+    }
+    let waypoints: Vec<Vector2<f64>> = (0..=nc).map(|c| fine.traj.q[c * f]).collect();
+    let traj = project(coarse, &waypoints, obs)?;
+    let mean = |x: &[f64]| -> Vec<f64> {
+        x.chunks_exact(f)
+            .map(|c| c.iter().sum::<f64>() / f as f64)
+            .collect()
+    };
+    Ok(Iterate {
+        traj,
+        ps_w: mean(&fine.ps_w),
+        pr_w: mean(&fine.pr_w),
+        lambda: mean(&fine.lambda),
+    })
 }
 
 /// Propulsion energy of a coarse trajectory flown with its accelerations held, summed over
@@ -144,6 +183,54 @@ mod tests {
         }
         let mean = |x: &[f64]| x.iter().sum::<f64>() / x.len() as f64;
         assert!((mean(&fine.ps_w) - mean(&coarse.ps_w)).abs() < 1e-15);
+    }
+
+    #[test]
+    fn restrict_undoes_refine() {
+        // A coarse plan carried to the fine grid and back is the coarse plan again: its
+        // boundary positions lie on a coarse path, and its controls were held per slot.
+        let s = Scenario::paper();
+        let mission = Mission::from_scenario(&s);
+        let (cs, cm) = coarsen(&s, &mission, 5);
+        let coarse_ctx = Context::new(&cs, cm);
+        let nc = coarse_ctx.n();
+        let waypoints: Vec<Vector2<f64>> = (0..=nc)
+            .map(|c| {
+                let t = c as f64 / nc as f64;
+                s.start_xy_m
+                    + (s.final_xy_m - s.start_xy_m) * t
+                    + Vector2::new(0.0, 300.0 * (t * 3.0).sin() * t * (1.0 - t))
+            })
+            .collect();
+        let traj = project(&coarse_ctx, &waypoints, &crate::planner::Silent).expect("projection");
+        let coarse = Iterate {
+            traj,
+            ps_w: (0..nc).map(|c| 0.01 + c as f64 * 1e-4).collect(),
+            pr_w: (0..nc).map(|c| 0.02 - c as f64 * 1e-4).collect(),
+            lambda: (0..nc).map(|c| if c < 30 { 0.75 } else { 0.25 }).collect(),
+        };
+        let fine = refine(&Context::new(&s, mission), &coarse, 5);
+        let back = restrict(&coarse_ctx, &fine, 5, &crate::planner::Silent).expect("restrict");
+        for c in 0..=nc {
+            assert!(
+                (back.traj.q[c] - coarse.traj.q[c]).norm() < 1e-3,
+                "q at {c}: {} against {}",
+                back.traj.q[c],
+                coarse.traj.q[c]
+            );
+        }
+        for c in 0..nc {
+            assert!((back.ps_w[c] - coarse.ps_w[c]).abs() < 1e-15);
+            assert!((back.pr_w[c] - coarse.pr_w[c]).abs() < 1e-15);
+            assert!((back.lambda[c] - coarse.lambda[c]).abs() < 1e-15);
+        }
+        // A plan of another length is refused with the reason.
+        let short = Iterate {
+            ps_w: fine.ps_w[..10].to_vec(),
+            ..fine
+        };
+        let e = restrict(&coarse_ctx, &short, 5, &crate::planner::Silent).unwrap_err();
+        assert!(e.to_string().contains("10 slots"), "{e}");
     }
 
     #[test]
