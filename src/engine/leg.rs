@@ -6,8 +6,9 @@
 //! warm-started from that plan. The legs' caps grow (from as many outer iterations as fit
 //! before the next slot boundary at the pace of first legs, at least one, doubling up to
 //! `replan_max_iterations`) so the first is ready within a slot and later ones climb further;
-//! the sequence ends with the first leg that converges or gains less than
-//! [`LEG_MIN_GAIN_PER_ITERATION`] per outer iteration.
+//! the sequence ends with the first leg at that cap that gains less than
+//! [`LEG_MIN_GAIN_PER_ITERATION`] per outer iteration over the plan it started from (or a
+//! coarse leg whose fine run converges).
 //! At start-up (and after the fallback) the first leg is a quick cold plan (a few coarse-grid
 //! iterations carried to the mission's grid, [`crate::planner::plan_mission_capped`]) and
 //! the second the coarse grid's whole climb with [`COARSE_LEG_FINE_ITERATIONS`] on the
@@ -53,8 +54,9 @@ pub const COARSE_LEG_FINE_ITERATIONS: u32 = 5;
 /// both rank only at their end), 20, with a margin. With the restart's cap of 8 it is 60 and
 /// 8, then 5: about 19.
 pub const COARSE_EXPECTED_ITERATIONS: f64 = 24.0;
-/// A leg gaining less SEE than this per outer iteration (relative, over its own start) ends
-/// the sequence: ten times the planner's default tolerance, since each leg is a replan.
+/// A warm leg at the cap gaining less SEE than this per outer iteration (relative, over the
+/// plan it started from) ends the sequence: ten times the planner's default tolerance, since
+/// each leg is a replan.
 pub const LEG_MIN_GAIN_PER_ITERATION: f64 = 1e-4;
 
 impl Leg {
@@ -110,10 +112,17 @@ impl Leg {
         }
     }
 
-    /// The leg after this one, whose plan (of `iterations` outer iterations on the
-    /// mission's grid, `gain` relative SEE gain over its start) took over; `None` when this
-    /// one converged or gained too little.
-    pub fn next(&self, iterations: u32, gain: f64, replan_max_iterations: u32) -> Option<Leg> {
+    /// The leg after this one, whose plan took over: `converged` (its run stopped at the
+    /// tolerance), after `work` outer iterations on the mission's grid (coarse ones counted by
+    /// their share of slots), with `gain` relative SEE gain over the plan it started from;
+    /// `None` when this one converged or gained too little.
+    pub fn next(
+        &self,
+        converged: bool,
+        work: f64,
+        gain: f64,
+        replan_max_iterations: u32,
+    ) -> Option<Leg> {
         let grow = |cap: u32| LegKind::Warm {
             cap: (cap * 2).min(replan_max_iterations.max(1)),
         };
@@ -121,11 +130,14 @@ impl Leg {
             LegKind::Quick => LegKind::Coarse,
             LegKind::Cold => return None,
             // The coarse climb's gain is over its own cold start: only convergence ends it.
-            LegKind::Coarse if iterations < COARSE_LEG_FINE_ITERATIONS => return None,
+            LegKind::Coarse if converged => return None,
             LegKind::Coarse => grow(COARSE_LEG_FINE_ITERATIONS.max(1)),
+            // Only the gain of a leg at the cap ends the sequence. A shorter leg was sized to
+            // fit its lead, and leaves the planner's run through the coarse grid no room; a
+            // warm run that converged on the mission's grid says nothing of that run, which
+            // gains where the warm run stalls (`planner::plan_mission_observed`).
             LegKind::Warm { cap }
-                if iterations < cap
-                    || gain < LEG_MIN_GAIN_PER_ITERATION * f64::from(iterations) =>
+                if cap >= replan_max_iterations && gain < LEG_MIN_GAIN_PER_ITERATION * work =>
             {
                 return None
             }
@@ -144,7 +156,7 @@ mod tests {
     use super::*;
 
     #[test]
-    fn caps_grow_to_the_replan_cap_and_stop_on_convergence() {
+    fn caps_grow_to_the_replan_cap_and_stop_on_too_little_gain_at_it() {
         let mut leg = Leg::first("x".into(), false, true, 5, 1);
         let mut caps = vec![];
         while let LegKind::Warm { cap } = leg.kind {
@@ -152,29 +164,45 @@ mod tests {
             if caps.len() == 5 {
                 break;
             }
-            leg = leg.next(cap, 1e-2, 5).unwrap();
+            leg = leg.next(false, f64::from(cap), 1e-2, 5).unwrap();
         }
         assert_eq!(caps, vec![1, 2, 4, 5, 5]);
         assert_eq!(leg.label(), "x, leg 5");
-        // Fewer iterations than the cap, or too little gain: converged.
-        assert_eq!(leg.next(3, 1e-2, 5), None);
-        assert_eq!(leg.next(5, 4.0 * LEG_MIN_GAIN_PER_ITERATION, 5), None);
+        // Too little gain for the work at the cap ends the sequence, converged or not.
+        assert_eq!(
+            leg.next(false, 5.0, 4.0 * LEG_MIN_GAIN_PER_ITERATION, 5),
+            None
+        );
+        assert_eq!(
+            leg.next(true, 3.0, 2.0 * LEG_MIN_GAIN_PER_ITERATION, 5),
+            None
+        );
+        assert!(leg
+            .next(false, 5.0, 6.0 * LEG_MIN_GAIN_PER_ITERATION, 5)
+            .is_some());
+        assert!(leg.next(true, 3.0, 1e-2, 5).is_some());
+        // A shorter leg goes on whatever it gained.
+        let short = Leg::first("x".into(), false, true, 5, 2);
+        assert_eq!(
+            short.next(true, 2.0, 0.0, 5).unwrap().kind,
+            LegKind::Warm { cap: 4 }
+        );
         // Start-up: quick, then the coarse climb, then warm legs.
         let q = Leg::first("startup".into(), true, true, 5, 1);
         assert_eq!(q.kind, LegKind::Quick);
-        let c = q.next(0, 0.0, 5).unwrap();
+        let c = q.next(false, 0.2, 0.0, 5).unwrap();
         assert_eq!(
             (c.kind, c.label().as_str()),
             (LegKind::Coarse, "startup, leg 2")
         );
         let full = COARSE_LEG_FINE_ITERATIONS;
         assert_eq!(
-            c.next(full, 0.0, 5).unwrap().kind,
+            c.next(false, 20.0, 0.0, 5).unwrap().kind,
             LegKind::Warm {
                 cap: (2 * full).min(5)
             }
         );
-        assert_eq!(c.next(full - 1, 0.5, 5), None);
+        assert_eq!(c.next(true, 20.0, 0.5, 5), None);
         // Without anytime: one replan.
         assert_eq!(
             Leg::first("y".into(), false, false, 5, 1).kind,

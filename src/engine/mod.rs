@@ -1120,8 +1120,9 @@ impl Engine {
             return;
         }
         self.diag.solver_status = "ok".into();
-        // The sequence goes on unless this leg converged.
-        let first = outcome.history.first().copied().unwrap_or(f64::NAN);
+        // The sequence goes on unless this leg converged or gained too little over the plan
+        // it started from.
+        let first = outcome.start_see_bits_per_joule;
         let last = outcome.evaluation.see_bits_per_joule;
         let gain = (last - first) / first.abs().max(1e-300);
         let gain = if gain.is_finite() {
@@ -1130,8 +1131,12 @@ impl Engine {
             f64::INFINITY
         };
         self.next_leg = if self.wanted.anytime {
-            req.leg
-                .next(outcome.iterations, gain, self.wanted.replan_max_iterations)
+            req.leg.next(
+                outcome.converged,
+                outcome.equivalent_iterations,
+                gain,
+                self.wanted.replan_max_iterations,
+            )
         } else {
             None
         };
