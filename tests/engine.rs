@@ -856,7 +856,7 @@ fn fly(e: &mut Engine, from: u32, to: u32) -> Vec<Output> {
 }
 
 #[test]
-fn anytime_startup_flies_a_quick_plan_at_once_then_better_legs_until_one_converges() {
+fn anytime_startup_flies_a_quick_plan_at_once_then_better_legs_while_they_gain() {
     let s = anytime();
     let mut e = Engine::new(s.clone(), replanning());
     let mut out = start_anytime(&mut e);
@@ -883,7 +883,7 @@ fn anytime_startup_flies_a_quick_plan_at_once_then_better_legs_until_one_converg
         assert_eq!(plan.first_slot as usize + plan.plan.slots() - 1, 60);
     }
     assert_eq!(p[1].trigger, "startup, leg 2");
-    // The sequence ended (a leg converged), better than the quick plan.
+    // The sequence ended (a leg gained too little), better than the quick plan.
     assert!(!e.refining());
     let (quick, last) = (&p[0].evaluation, &p.last().unwrap().evaluation);
     assert!(
@@ -908,10 +908,7 @@ fn anytime_replans_fly_a_one_iteration_plan_from_the_next_slot_then_legs() {
     // Solves report 0.5 s (one outer iteration's worth): the cold leg is asked for some
     // 20 slots ahead, and the sequence has ended by slot 31.
     fly(&mut e, 0, 30);
-    assert!(
-        !e.refining(),
-        "the start-up sequence has converged by slot 31"
-    );
+    assert!(!e.refining(), "the start-up sequence has ended by slot 31");
     let moved = vec![Vector2::new(100.0, 100.0)];
     let mut out = drive(&mut e, 30.3, Input::Eavesdroppers(moved));
     let reqs = requests(&out);

@@ -6,9 +6,9 @@
 //! warm-started from that plan. The legs' caps grow (from as many outer iterations as fit
 //! before the next slot boundary at the pace of first legs, at least one, doubling up to
 //! `replan_max_iterations`) so the first is ready within a slot and later ones climb further;
-//! the sequence ends with the first leg at that cap that gains less than
-//! [`LEG_MIN_GAIN_PER_ITERATION`] per outer iteration over the plan it started from (or a
-//! coarse leg whose fine run converges).
+//! the sequence ends with the first leg that gains less than [`LEG_MIN_GAIN_PER_ITERATION`]
+//! per outer iteration over the plan it started from at that cap (below it, only if it also
+//! converged), or a coarse leg whose fine run converges.
 //! At start-up (and after the fallback) the first leg is a quick cold plan (a few coarse-grid
 //! iterations carried to the mission's grid, [`crate::planner::plan_mission_capped`]) and
 //! the second the coarse grid's whole climb with [`COARSE_LEG_FINE_ITERATIONS`] on the
@@ -54,9 +54,9 @@ pub const COARSE_LEG_FINE_ITERATIONS: u32 = 5;
 /// both rank only at their end), 20, with a margin. With the restart's cap of 8 it is 60 and
 /// 8, then 5: about 19.
 pub const COARSE_EXPECTED_ITERATIONS: f64 = 24.0;
-/// A warm leg at the cap gaining less SEE than this per outer iteration (relative, over the
-/// plan it started from) ends the sequence: ten times the planner's default tolerance, since
-/// each leg is a replan.
+/// A warm leg gaining less SEE than this per outer iteration (relative, over the plan it
+/// started from) ends the sequence, at the cap or having converged: ten times the planner's
+/// default tolerance, since each leg is a replan.
 pub const LEG_MIN_GAIN_PER_ITERATION: f64 = 1e-4;
 
 impl Leg {
@@ -115,7 +115,8 @@ impl Leg {
     /// The leg after this one, whose plan took over: `converged` (its run stopped at the
     /// tolerance), after `work` outer iterations on the mission's grid (coarse ones counted by
     /// their share of slots), with `gain` relative SEE gain over the plan it started from;
-    /// `None` when this one converged or gained too little.
+    /// `None` when this one gained too little for its work at the cap (or, below it, also
+    /// converged), or was a coarse leg whose fine run converged.
     pub fn next(
         &self,
         converged: bool,
@@ -132,12 +133,13 @@ impl Leg {
             // The coarse climb's gain is over its own cold start: only convergence ends it.
             LegKind::Coarse if converged => return None,
             LegKind::Coarse => grow(COARSE_LEG_FINE_ITERATIONS.max(1)),
-            // Only the gain of a leg at the cap ends the sequence. A shorter leg was sized to
-            // fit its lead, and leaves the planner's run through the coarse grid no room; a
-            // warm run that converged on the mission's grid says nothing of that run, which
-            // gains where the warm run stalls (`planner::plan_mission_observed`).
+            // Too little gain ends the sequence at the cap, or below it when the run also
+            // converged. A shorter leg that stopped at its cap was sized to fit its lead, and
+            // may have left the planner's run through the coarse grid no room, which gains
+            // where the warm run stalls (`planner::plan_mission_observed`).
             LegKind::Warm { cap }
-                if cap >= replan_max_iterations && gain < LEG_MIN_GAIN_PER_ITERATION * work =>
+                if gain < LEG_MIN_GAIN_PER_ITERATION * work
+                    && (converged || cap >= replan_max_iterations) =>
             {
                 return None
             }
@@ -168,25 +170,21 @@ mod tests {
         }
         assert_eq!(caps, vec![1, 2, 4, 5, 5]);
         assert_eq!(leg.label(), "x, leg 5");
-        // Too little gain for the work at the cap ends the sequence, converged or not.
-        assert_eq!(
-            leg.next(false, 5.0, 4.0 * LEG_MIN_GAIN_PER_ITERATION, 5),
-            None
-        );
-        assert_eq!(
-            leg.next(true, 3.0, 2.0 * LEG_MIN_GAIN_PER_ITERATION, 5),
-            None
-        );
-        assert!(leg
-            .next(false, 5.0, 6.0 * LEG_MIN_GAIN_PER_ITERATION, 5)
-            .is_some());
+        // Too little gain for the work at the cap ends the sequence, converged or not; a
+        // negative one too.
+        let little = |k: f64| k * LEG_MIN_GAIN_PER_ITERATION;
+        assert_eq!(leg.next(false, 5.0, little(4.0), 5), None);
+        assert_eq!(leg.next(true, 3.0, little(2.0), 5), None);
+        assert_eq!(leg.next(false, 5.0, -1e-3, 5), None);
+        assert!(leg.next(false, 5.0, little(6.0), 5).is_some());
         assert!(leg.next(true, 3.0, 1e-2, 5).is_some());
-        // A shorter leg goes on whatever it gained.
+        // A shorter leg stopped by its cap goes on whatever it gained; one that converged
+        // with too little gain ends the sequence.
         let short = Leg::first("x".into(), false, true, 5, 2);
-        assert_eq!(
-            short.next(true, 2.0, 0.0, 5).unwrap().kind,
-            LegKind::Warm { cap: 4 }
-        );
+        let next = short.next(false, 2.0, 0.0, 5).map(|l| l.kind);
+        assert_eq!(next, Some(LegKind::Warm { cap: 4 }));
+        assert_eq!(short.next(true, 2.0, 0.0, 5), None);
+        assert!(short.next(true, 2.0, 1e-2, 5).is_some());
         // Start-up: quick, then the coarse climb, then warm legs.
         let q = Leg::first("startup".into(), true, true, 5, 1);
         assert_eq!(q.kind, LegKind::Quick);

@@ -1120,8 +1120,8 @@ impl Engine {
             return;
         }
         self.diag.solver_status = "ok".into();
-        // The sequence goes on unless this leg converged or gained too little over the plan
-        // it started from.
+        // The sequence goes on unless this leg gained too little over the plan it started
+        // from (`Leg::next`).
         let first = outcome.start_see_bits_per_joule;
         let last = outcome.evaluation.see_bits_per_joule;
         let gain = (last - first) / first.abs().max(1e-300);

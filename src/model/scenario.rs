@@ -79,7 +79,7 @@ pub struct Scenario {
     /// bounds the replan latency.
     pub replan_max_iterations: u32,
     /// Node: plan anytime: a quick plan within a slot of start-up and of each replan
-    /// trigger, then improved plans in legs of growing iteration caps until one converges.
+    /// trigger, then improved plans in legs of growing iteration caps while they gain.
     pub anytime: bool,
 }
 

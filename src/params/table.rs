@@ -140,7 +140,7 @@ pub const PARAMETERS: &[ParamInfo] = &[
         "anytime",
         "",
         "node: a quick plan within a slot of start-up and of each replan trigger, then \
-         improved plans in legs of 1, 2, 4, ... outer iterations until one converges",
+         improved plans in legs of 1, 2, 4, ... outer iterations while they gain",
     ),
 ];
 

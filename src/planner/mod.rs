@@ -27,6 +27,7 @@ mod ranking;
 mod repair;
 mod schedule;
 mod trajectory;
+mod warm;
 
 use std::fmt;
 use std::str::FromStr;
@@ -107,14 +108,17 @@ pub struct PlanOutcome {
     pub design: Design,
     pub plan: Plan,
     pub evaluation: Evaluation,
-    /// Outer iterations of the run that produced the plan (on the mission's grid).
+    /// Outer iterations of the run that produced the plan (on the mission's grid; for a warm
+    /// replan through the coarse grid, those after it).
     pub iterations: u32,
     /// The work behind the plan in outer iterations on the mission's grid: iterations times
     /// slots over N, summed along the longest path of runs one after the other (of the
     /// climbs that ran side by side, each with its fine run, an outranked one's up to its
     /// rank, the longest). A coarse iteration costs about its share of slots, so solve time
-    /// over this estimates one iteration on the mission's grid, which is what a warm replan
-    /// runs. It does not depend on the threads' timing.
+    /// over this estimates one iteration on the mission's grid, which is what a warm replan's
+    /// cap counts (an under-estimate where a warm replan's run through the coarse grid ends
+    /// later than its warm run: its ten exact-cone coarse iterations cost more than their
+    /// share). It does not depend on the threads' timing.
     pub equivalent_iterations: f64,
     /// SEE (bit/J) after each outer iteration of that run.
     pub history: Vec<f64>,
@@ -502,7 +506,7 @@ fn finish_on_mission_grid(
 /// A cold plan of the default design (`joint_step: true`) runs every start on a coarse slot
 /// grid when one divides the mission (`multilevel`), in parallel, carries each coarse
 /// model's best to the mission's grid and finishes the best ranked there; a warm replan of
-/// it also climbs through the coarse grid, beside the warm run (`warm_plan`). Plain
+/// it also climbs through the coarse grid, beside the warm run (module `warm`). Plain
 /// Algorithm 1 (`joint_step: false`) and the benchmarks run on the mission's grid only.
 /// A cold plan of the proposed design with no secrecy at all tries a second start
 /// (`with_secrecy`); a warm replan keeps to the plan it starts from (the engine's cold legs
@@ -522,7 +526,7 @@ pub fn plan_mission_observed(
     });
     let base = run_options(s, design);
     if let Some(p) = warm_start {
-        let warm = finish(s, &ctx, mission, design, warm_plan(&ctx, p, &base, obs)?)?;
+        let warm = finish(s, &ctx, mission, design, warm::plan(&ctx, p, &base, obs)?)?;
         return Ok(PlanOutcome {
             start_see_bits_per_joule: evaluate(s, p).see_bits_per_joule,
             ..warm
@@ -540,95 +544,6 @@ pub fn plan_mission_observed(
     Ok(with_secrecy(cold(StartSet::Usual)?, obs, || {
         cold(StartSet::Visit)
     }))
-}
-
-/// Coarse-grid outer iterations of a warm replan's coarse run (see [`warm_plan`]). After a
-/// 100 m eavesdropper move at T = 300 s, from slot 10 with a cap of 5, 10 of them and 3 on
-/// the mission's grid reached 15.05 kbit/J, where the plain warm run stays at 14.93 (and the
-/// cold plan of the remaining slots reaches 15.03); 5 and 4 reached 15.03 (`docs/DESIGN.md`,
-/// warm replans).
-const WARM_COARSE_ITERATIONS: u32 = 10;
-
-/// A warm replan from `p`, within the scenario's `max_iterations` on the mission's grid: the
-/// warm run there and, beside it on another thread, the same plan carried to the coarse grid
-/// ([`multilevel::restrict`]) for [`WARM_COARSE_ITERATIONS`], brought back and finished with
-/// what is left of the cap (coarse iterations counted by their share of slots), the better
-/// kept (ties to the warm run). On the mission's grid the plan moves slowly away from where
-/// it was optimal, the SCA bounds being tight only near it; on the coarse grid the same climb
-/// moves whole turns in a few iterations, as in a cold plan. Only with the joint step and a
-/// coarse grid that divides the mission, and a cap that leaves the coarse run at least one
-/// iteration on the mission's grid; plain Algorithm 1 keeps to its own grid.
-fn warm_plan(
-    ctx: &Context,
-    p: &Plan,
-    base: &algorithm::RunOptions,
-    obs: &dyn Observer,
-) -> Result<Finished, PlanError> {
-    const NAME: &str = "warm (current plan)";
-    let on_mission_grid = || {
-        let st = Start {
-            name: NAME.to_string(),
-            iterate: Iterate::from_plan(p),
-            step: base.step,
-        };
-        // A warm start is near an optimum, as a multilevel fine run is.
-        run_starts(ctx, vec![st], &near_optimum(base), "", obs)
-    };
-    let coarse = (base.step == Step5::Joint)
-        .then(|| multilevel::factor(ctx.scenario, &ctx.mission))
-        .flatten()
-        .and_then(|f| {
-            let share = WARM_COARSE_ITERATIONS.div_ceil(f as u32);
-            let fine = base.max_iterations.checked_sub(share).filter(|&k| k >= 1)?;
-            Some((f, fine))
-        });
-    let Some((f, fine_iterations)) = coarse else {
-        return on_mission_grid();
-    };
-    let (plain, coarse) = rayon::join(on_mission_grid, || {
-        warm_via_coarse_grid(ctx, p, f, fine_iterations, base, obs)
-    });
-    best_of(vec![
-        (NAME.to_string(), plain),
-        (format!("{NAME} on the coarse grid"), coarse),
-    ])
-}
-
-/// The coarse run of [`warm_plan`]: `p` on the grid of `f` slots per slot for
-/// [`WARM_COARSE_ITERATIONS`], then `fine_iterations` on the mission's grid. Its work is
-/// both runs'.
-fn warm_via_coarse_grid(
-    ctx: &Context,
-    p: &Plan,
-    f: usize,
-    fine_iterations: u32,
-    base: &algorithm::RunOptions,
-    obs: &dyn Observer,
-) -> Result<Finished, PlanError> {
-    let (cs, cm) = multilevel::coarsen(ctx.scenario, &ctx.mission, f);
-    let cctx = Context::new(&cs, cm);
-    let st = Start {
-        name: "warm (current plan)".to_string(),
-        iterate: multilevel::restrict(&cctx, &Iterate::from_plan(p), f, obs)?,
-        step: Step5::Joint,
-    };
-    // As a cold plan's coarse climb: exact cones and the coarse runs' looser tolerance.
-    let cbase = algorithm::RunOptions {
-        max_iterations: WARM_COARSE_ITERATIONS,
-        tolerance: base.tolerance * COARSE_TOLERANCE_FACTOR,
-        ..base.clone()
-    };
-    let level = format!("{} s slots", cs.slot_s);
-    let climbed = run_starts(&cctx, vec![st], &cbase, &level, obs)?;
-    let fbase = algorithm::RunOptions {
-        max_iterations: fine_iterations,
-        ..fine_options(base)
-    };
-    let done = finish_on_mission_grid(ctx, f, &climbed, &fbase, obs)?;
-    Ok(Finished {
-        slot_iterations: climbed.slot_iterations + done.slot_iterations,
-        ..done
-    })
 }
 
 /// A cold plan from the starts of `set`: on a coarse grid first when the design is the

@@ -97,10 +97,21 @@ pub fn restrict(
     obs: &dyn Observer,
 ) -> Result<Iterate, PlanError> {
     let nc = coarse.n();
-    if f == 0 || fine.ps_w.len() != nc * f || fine.traj.q.len() != nc * f + 1 {
+    let n = nc * f;
+    let lengths = [
+        ("positions", fine.traj.q.len(), n + 1),
+        ("source powers", fine.ps_w.len(), n),
+        ("relay powers", fine.pr_w.len(), n),
+        ("receive fractions", fine.lambda.len(), n),
+    ];
+    if f == 0 {
+        return Err(PlanError::NoValidPlan(
+            "no coarse grid of 0 slots per slot".into(),
+        ));
+    }
+    if let Some((what, got, want)) = lengths.into_iter().find(|(_, got, want)| got != want) {
         return Err(PlanError::NoValidPlan(format!(
-            "a plan of {} slots is not {nc} coarse slots of {f}",
-            fine.ps_w.len()
+            "a plan with {got} {what} does not fit {nc} coarse slots of {f} ({want} expected)"
         )));
     }
     let waypoints: Vec<Vector2<f64>> = (0..=nc).map(|c| fine.traj.q[c * f]).collect();
@@ -224,13 +235,46 @@ mod tests {
             assert!((back.pr_w[c] - coarse.pr_w[c]).abs() < 1e-15);
             assert!((back.lambda[c] - coarse.lambda[c]).abs() < 1e-15);
         }
+        // A plan the coarse grid cannot follow exactly (powers varying within each coarse
+        // slot, a path wiggling within them): the nearest coarse path, the averages kept.
+        let fine_ctx = Context::new(&s, Mission::from_scenario(&s));
+        let wiggle: Vec<Vector2<f64>> = fine
+            .traj
+            .q
+            .iter()
+            .enumerate()
+            .map(|(i, q)| q + Vector2::new(0.0, 4.0 * (i as f64 * 1.3).sin()))
+            .collect();
+        let traj = project(&fine_ctx, &wiggle, &crate::planner::Silent).expect("projection");
+        let varied = Iterate {
+            traj,
+            ps_w: (0..300).map(|i| 0.01 + (i % 5) as f64 * 1e-3).collect(),
+            ..fine.clone()
+        };
+        let back = restrict(&coarse_ctx, &varied, 5, &crate::planner::Silent).expect("restrict");
+        let mut worst_m: f64 = 0.0;
+        for c in 0..=nc {
+            worst_m = worst_m.max((back.traj.q[c] - varied.traj.q[c * 5]).norm());
+        }
+        assert!(
+            worst_m < 10.0,
+            "{worst_m} m from the plan's boundary positions"
+        );
+        assert!(
+            (back.traj.q[nc] - s.final_xy_m).norm() < 1e-3,
+            "the final point kept"
+        );
+        for c in 0..nc {
+            assert!((back.ps_w[c] - 0.012).abs() < 1e-15, "{}", back.ps_w[c]);
+        }
         // A plan of another length is refused with the reason.
         let short = Iterate {
             ps_w: fine.ps_w[..10].to_vec(),
             ..fine
         };
         let e = restrict(&coarse_ctx, &short, 5, &crate::planner::Silent).unwrap_err();
-        assert!(e.to_string().contains("10 slots"), "{e}");
+        assert!(e.to_string().contains("10 source powers"), "{e}");
+        assert!(e.to_string().contains("300 expected"), "{e}");
     }
 
     #[test]
