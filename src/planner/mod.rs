@@ -526,10 +526,11 @@ pub fn plan_mission_observed(
     });
     let base = run_options(s, design);
     if let Some(p) = warm_start {
-        let warm = finish(s, &ctx, mission, design, warm::plan(&ctx, p, &base, obs)?)?;
+        let start_see = evaluate(s, p).see_bits_per_joule;
+        let warm = warm::plan(&ctx, p, start_see, &base, obs)?;
         return Ok(PlanOutcome {
-            start_see_bits_per_joule: evaluate(s, p).see_bits_per_joule,
-            ..warm
+            start_see_bits_per_joule: start_see,
+            ..finish(s, &ctx, mission, design, warm)?
         });
     }
     let cold = |set| {

@@ -12,7 +12,7 @@ use super::{
     best_of, fine_options, finish_on_mission_grid, multilevel, near_optimum, run_starts, Finished,
     PlanError, Start, COARSE_TOLERANCE_FACTOR,
 };
-use crate::model::{evaluate, Plan};
+use crate::model::Plan;
 
 /// Coarse-grid outer iterations of the run through the coarse grid. After a 100 m
 /// eavesdropper move at T = 300 s, from slot 10 with a cap of 5, 10 of them and 3 on the
@@ -23,7 +23,7 @@ const COARSE_ITERATIONS: u32 = 10;
 /// The name of the warm run (the coarse one adds its grid to it).
 const NAME: &str = "warm (current plan)";
 
-/// A warm replan from `p`, within `base.max_iterations` on the mission's grid: the warm run
+/// A warm replan from `p` (of SEE `p_see_bits_per_joule`), within `base.max_iterations` on the mission's grid: the warm run
 /// there and, beside it on another thread, the same plan carried to the coarse grid
 /// ([`multilevel::restrict`]) for [`COARSE_ITERATIONS`], brought back and finished with what
 /// is left of the cap (coarse iterations counted by their share of slots). The better is
@@ -34,6 +34,7 @@ const NAME: &str = "warm (current plan)";
 pub(super) fn plan(
     ctx: &Context,
     p: &Plan,
+    p_see_bits_per_joule: f64,
     base: &algorithm::RunOptions,
     obs: &dyn Observer,
 ) -> Result<Finished, PlanError> {
@@ -60,7 +61,7 @@ pub(super) fn plan(
     let (plain, coarse) = rayon::join(on_mission_grid, || {
         via_coarse_grid(ctx, p, f, fine_iterations, base, obs)
     });
-    let start_see = evaluate(ctx.scenario, p).see_bits_per_joule;
+    let start_see = p_see_bits_per_joule;
     let coarse = coarse.and_then(|c| {
         if c.run.see_bits_per_joule >= start_see {
             Ok(c)
