@@ -484,31 +484,17 @@ fn a_plan_with_no_secrecy_from_the_double_circle_flies_over_the_ground_nodes() {
 
 #[test]
 fn a_warm_replan_also_climbs_on_the_coarse_grid_and_the_better_is_kept() {
-    use relay_planner::planner::{plan_mission_observed, Mission};
+    use relay_planner::planner::plan_mission_observed;
     use relay_planner::profile::Profile;
     // `bench`'s replan: T = 300 s, the eavesdropper moved 100 m, the remaining 290 slots (58
     // coarse slots of 5 s) replanned from slot 10 of the plan being flown, capped at 5.
     let s = Scenario::paper();
     let first = plan(&s, Design::Proposed).expect("plans");
-    let (p, at) = (&first.plan, 10);
-    let n = p.slots();
-    let mission = Mission {
-        slots: n - at,
-        start_xy_m: p.position_m[at],
-        start_velocity_mps: Some(p.velocity_mps[at]),
-        final_xy_m: s.final_xy_m,
-        final_velocity_mps: Some(p.velocity_mps[n]),
-        initial_buffer_bits: first.evaluation.slots[at - 1].buffer_bits,
-    };
-    let mut moved = s.clone();
-    moved.eavesdroppers_xy_m[0] += Vector2::new(100.0, 0.0);
-    moved.horizon_s = mission.slots as f64 * s.slot_s;
-    moved.start_xy_m = mission.start_xy_m;
+    let (mut moved, mission, rest) = relay_planner::bench::replan_after_move(&s, &first, 10, 100.0);
     let cold = plan_mission_observed(&moved, &mission, Design::Proposed, None, &Silent)
         .expect("cold plan");
     moved.max_iterations = s.replan_max_iterations;
     assert_eq!(moved.max_iterations, 5);
-    let rest = p.tail(at, mission.initial_buffer_bits);
     let profile = Profile::new();
     let warm = plan_mission_observed(&moved, &mission, Design::Proposed, Some(&rest), &profile)
         .expect("warm replan");

@@ -12,10 +12,10 @@ use nalgebra::Vector2;
 use rayon::prelude::*;
 use thiserror::Error;
 
-use crate::model::Scenario;
+use crate::model::{Plan, Scenario};
 use crate::params::{load_scenario, ParamsError};
 use crate::planner::{
-    plan_mission_observed, plan_mission_warm, Design, Mission, PlanError, Silent,
+    plan_mission_observed, plan_mission_warm, Design, Mission, PlanError, PlanOutcome, Silent,
 };
 
 /// Why a benchmark could not run.
@@ -156,19 +156,16 @@ pub struct ReplanRow {
     pub ratio: f64,
 }
 
-/// Measures one warm replan (see [`ReplanRow`]).
-pub fn warm_replan(
+/// The replan after the (first) eavesdropper moves `move_m` metres (along +x), from the
+/// state at slot `at_slot` of `first`, a plan of `s` (at most two slots before its end): the
+/// scenario and mission of the remaining slots, as the engine builds them for a replan, and
+/// the rest of the plan to warm-start from.
+pub fn replan_after_move(
     s: &Scenario,
+    first: &PlanOutcome,
     at_slot: usize,
     move_m: f64,
-    warm_iterations: u32,
-) -> Result<ReplanRow, BenchError> {
-    let err = |what: &str| {
-        let what = what.to_string();
-        move |source| BenchError::Plan { what, source }
-    };
-    let first = plan_mission_warm(s, &Mission::from_scenario(s), Design::Proposed, None)
-        .map_err(err("initial plan"))?;
+) -> (Scenario, Mission, Plan) {
     let p = &first.plan;
     let mut moved = s.clone();
     if let Some(e) = moved.eavesdroppers_xy_m.first_mut() {
@@ -186,10 +183,27 @@ pub fn warm_replan(
             .last()
             .map_or(0.0, |sl| sl.buffer_bits),
     };
-    // The scenario of the remaining mission, as the engine builds it for a replan.
     moved.horizon_s = mission.slots as f64 * s.slot_s;
     moved.start_xy_m = mission.start_xy_m;
     let rest = p.tail(at, mission.initial_buffer_bits);
+    (moved, mission, rest)
+}
+
+/// Measures one warm replan (see [`ReplanRow`]).
+pub fn warm_replan(
+    s: &Scenario,
+    at_slot: usize,
+    move_m: f64,
+    warm_iterations: u32,
+) -> Result<ReplanRow, BenchError> {
+    let err = |what: &str| {
+        let what = what.to_string();
+        move |source| BenchError::Plan { what, source }
+    };
+    let first = plan_mission_warm(s, &Mission::from_scenario(s), Design::Proposed, None)
+        .map_err(err("initial plan"))?;
+    let (moved, mission, rest) = replan_after_move(s, &first, at_slot, move_m);
+    let at = first.plan.slots() - mission.slots;
     let mut warm_s = moved.clone();
     warm_s.max_iterations = warm_iterations;
     let t0 = Instant::now();
