@@ -552,6 +552,65 @@ fn the_ledger_travels_with_every_plan_and_a_new_mission_clears_it() {
     );
 }
 
+/// A door held up for longer than a slot ticks the engine a slot or more late. The slots in
+/// between were flown under the plan in force: the ledger counts them as a tick per slot
+/// would have, so their energy does not return to the next replan's budgets.
+#[test]
+fn slots_that_pass_without_a_tick_count_as_flown() {
+    let s = short();
+    let mut every = Engine::new(s.clone(), EngineConfig::default());
+    let mut late = Engine::new(s, EngineConfig::default());
+    start(&mut every);
+    start(&mut late);
+    for k in 1..=4 {
+        drive(&mut every, f64::from(k), Input::Tick);
+    }
+    drive(&mut late, 1.0, Input::Tick);
+    let out = drive(&mut late, 4.5, Input::Tick);
+    let sent: Vec<u32> = setpoints(&out).iter().map(|sp| sp.slot).collect();
+    assert_eq!(sent, vec![5], "only the slot in progress gets a setpoint");
+    let warned = out
+        .iter()
+        .any(|o| matches!(o, Output::Log(_, m) if m.contains("slots 3..4 passed without a tick")));
+    assert!(warned, "{out:?}");
+    assert_eq!(late.flown().slots, 5);
+    assert_eq!(late.flown(), every.flown());
+}
+
+/// The slot boundaries a scripted clock ticks at (`bench --anytime`, the replay) are where
+/// the engine counts the next slot, whatever the rounding of the mission's start.
+#[test]
+fn the_next_boundary_is_the_first_time_of_the_next_slot() {
+    for start_s in [0.0, 0.1 + 0.2, 2.157731366, 3.13779241, 1e5 + 1.0 / 3.0] {
+        let mut e = Engine::new(short(), EngineConfig::default());
+        let out = e.start(start_s);
+        let Some(Output::SolveRequested(req)) = out.first() else {
+            panic!("no start-up request: {out:?}");
+        };
+        e.handle(
+            start_s,
+            Input::SolveFinished {
+                id: req.id,
+                result: relay_planner::engine::solve(req),
+                solve_time_s: 0.5,
+            },
+        );
+        let mut now = start_s;
+        for k in 1..=40 {
+            assert_eq!(e.slot_at(now), Some(k), "start {start_s}");
+            let b = e.next_boundary_s(now).expect("started");
+            assert!(b > now);
+            assert_eq!(e.slot_at(b), Some(k + 1), "start {start_s}, slot {k}");
+            assert_eq!(
+                e.slot_at(b.next_down()),
+                Some(k),
+                "start {start_s}, slot {k}"
+            );
+            now = b;
+        }
+    }
+}
+
 /// Odometry is checked against the envelope (`model::limits`): far faster than the speed
 /// limit is refused with the speed and the limit; a little over it (a gust, estimator
 /// noise) is taken, and the replan starts at the limit on the same heading.

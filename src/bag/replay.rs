@@ -428,23 +428,12 @@ impl Driver {
 
     /// Ticks the engine at every slot boundary up to `until` (at most `cap` ticks).
     fn advance_to(&mut self, until: f64, cap: u64) -> Result<(), BagError> {
-        let dt = self.engine.scenario().slot_s;
         for _ in 0..cap {
-            let (Some(start), Some(k)) =
-                (self.engine.mission_start_s(), self.engine.slot_at(self.now))
-            else {
+            let Some(b) = self.engine.next_boundary_s(self.now) else {
                 return Ok(());
             };
-            if self.engine.is_complete() {
+            if self.engine.is_complete() || b > until {
                 return Ok(());
-            }
-            let mut b = start + f64::from(k) * dt;
-            if b > until {
-                return Ok(());
-            }
-            // The boundary itself, nudged up if rounding puts it in the slot before.
-            while self.engine.slot_at(b).is_some_and(|s| s <= k) {
-                b = f64::from_bits(b.to_bits() + 1);
             }
             self.handle(b, Input::Tick)?;
         }

@@ -42,12 +42,9 @@ pub fn anytime_curve(s: &Scenario, move_at_s: f64, moved: Vec<Vector2<f64>>) -> 
     sim.carry(outs);
     let mut moved = Some(moved);
     loop {
-        let tick = e.mission_start_s().map_or(f64::INFINITY, |start| {
-            // The next boundary strictly after now (a tick at a boundary computed as a hair
-            // before it would otherwise repeat).
-            let k = ((sim.now_s - start) / s.slot_s + 1e-9).floor() + 1.0;
-            start + k * s.slot_s
-        });
+        // The next slot boundary, as the engine counts slots (one computed a hair before it
+        // ticks nothing, and the tick after it skips a slot).
+        let tick = e.next_boundary_s(sim.now_s).unwrap_or(f64::INFINITY);
         let solve = sim.solve.as_ref().map_or(f64::INFINITY, |d| d.0);
         let event = match (e.mission_start_s(), &moved) {
             (Some(start), Some(_)) => start + move_at_s,

@@ -455,6 +455,19 @@ impl Engine {
         ))
     }
 
+    /// The end of the slot in progress at `now_s`: the first time at which [`Self::slot_at`]
+    /// gives the next slot, if the mission has started. `start + k * slot_s` can round to a
+    /// hair before it, where a tick would find the slot it already ticked and the next tick
+    /// a slot later, one slot never ticked.
+    pub fn next_boundary_s(&self, now_s: f64) -> Option<f64> {
+        let k = self.slot_at(now_s)?;
+        let mut b = self.mission_start_s? + f64::from(k) * self.wanted.slot_s;
+        while self.slot_at(b).is_some_and(|j| j <= k) {
+            b = b.next_up();
+        }
+        Some(b)
+    }
+
     /// Handles one input at mission-clock time `now_s`.
     pub fn handle(&mut self, now_s: f64, input: Input) -> Vec<Output> {
         let mut out = Vec::new();
@@ -1212,6 +1225,7 @@ impl Engine {
         if k <= self.last_setpoint_slot || self.complete {
             return;
         }
+        self.count_missed_slots(k, out);
         if k > self.mission_slots {
             self.complete = true;
             self.diag.mission_complete = true;
@@ -1260,6 +1274,29 @@ impl Engine {
             self.record_flown(&sp);
             out.push(Output::Setpoint(sp));
         }
+    }
+
+    /// Slots that began and ended since the last tick (the door was held up for longer than a
+    /// slot): the UAV flew them under the plan in force, whose setpoints it still had, so they
+    /// count as flown, as the slots a resumed node missed do (`state`). Left out, their
+    /// energy would return to the budgets of the next replan.
+    fn count_missed_slots(&mut self, k: u32, out: &mut Vec<Output>) {
+        let from = self.last_setpoint_slot + 1;
+        let to = (k - 1).min(self.mission_slots);
+        if to < from {
+            return;
+        }
+        for slot in from..=to {
+            if let Some(sp) = self.setpoint(slot) {
+                self.record_flown(&sp);
+            }
+        }
+        self.last_setpoint_slot = to;
+        let plan = self.current.as_ref().map_or(0, |c| c.plan_id);
+        out.push(Output::Log(
+            Level::Warn,
+            format!("slots {from}..{to} passed without a tick: counted as flown under plan {plan}"),
+        ));
     }
 
     /// Adds the slot of a sent setpoint to the ledger, as the model evaluated it for the
