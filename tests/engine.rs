@@ -558,8 +558,8 @@ fn the_ledger_travels_with_every_plan_and_a_new_mission_clears_it() {
 #[test]
 fn slots_that_pass_without_a_tick_count_as_flown() {
     let s = short();
-    let mut every = Engine::new(s.clone(), EngineConfig::default());
-    let mut late = Engine::new(s, EngineConfig::default());
+    let mut every = Engine::new(s.clone(), replanning());
+    let mut late = Engine::new(s, replanning());
     start(&mut every);
     start(&mut late);
     for k in 1..=4 {
@@ -575,6 +575,93 @@ fn slots_that_pass_without_a_tick_count_as_flown() {
     assert!(warned, "{out:?}");
     assert_eq!(late.flown().slots, 5);
     assert_eq!(late.flown(), every.flown());
+    // The promise it keeps: the next replan gets the budgets it would have had.
+    let budgets = |e: &mut Engine| {
+        let out = e.handle(5.5, Input::ReplanRequested);
+        let req = *requests(&out).first().expect("a replan is asked for");
+        (
+            req.scenario.source_power_avg_dbm,
+            req.scenario.relay_power_avg_dbm,
+        )
+    };
+    assert_eq!(budgets(&mut late), budgets(&mut every));
+}
+
+/// A replan ready before its first slot whose tick never came was no slow solve: it is
+/// asked for again as it was, where one that finished after its slot began counts as late.
+#[test]
+fn a_plan_whose_slot_began_without_a_tick_is_not_a_late_plan() {
+    let logs = |finish_at_s: f64| -> Vec<String> {
+        let mut e = Engine::new(short(), replanning());
+        start(&mut e);
+        drive(&mut e, 1.0, Input::Tick);
+        let out = e.handle(1.2, Input::ReplanRequested);
+        let req = *requests(&out).first().expect("a replan is asked for");
+        assert_eq!(req.first_slot, 3);
+        let result = relay_planner::engine::solve(req);
+        let id = req.id;
+        let mut out = e.handle(
+            finish_at_s,
+            Input::SolveFinished {
+                id,
+                result,
+                solve_time_s: 0.5,
+            },
+        );
+        out.extend(e.handle(3.5, Input::Tick));
+        out.into_iter()
+            .filter_map(|o| match o {
+                Output::Log(_, m) => Some(m),
+                _ => None,
+            })
+            .collect()
+    };
+    let in_time = logs(1.4);
+    assert!(
+        in_time
+            .iter()
+            .any(|m| m.contains("was ready for slot 3, but no tick came")),
+        "{in_time:?}"
+    );
+    let late = logs(3.2);
+    assert!(
+        late.iter()
+            .any(|m| m.contains("arrived after slot 3 began")),
+        "{late:?}"
+    );
+}
+
+/// A clock that misses slots at every message (a simulated clock faster than the door's
+/// ticks) gives one warning a second, with the slots missed since the last.
+#[test]
+fn slots_missed_within_a_second_are_reported_in_the_next_line() {
+    let mut s = short();
+    s.slot_s = 0.5;
+    let mut e = Engine::new(s, replanning());
+    start(&mut e);
+    let warnings = |out: &[Output]| -> Vec<String> {
+        out.iter()
+            .filter_map(|o| match o {
+                Output::Log(_, m) if m.contains("without a tick") => Some(m.clone()),
+                _ => None,
+            })
+            .collect()
+    };
+    // Slots of 0.5 s: 2.6 s is slot 6, 3.55 s slot 8, 4.7 s slot 10.
+    assert_eq!(
+        warnings(&drive(&mut e, 1.0, Input::Tick)),
+        vec!["slot 2 passed without a tick: counted as flown under plan 1".to_string()]
+    );
+    assert_eq!(warnings(&drive(&mut e, 2.6, Input::Tick)).len(), 1);
+    assert!(warnings(&drive(&mut e, 3.55, Input::Tick)).is_empty());
+    let w = warnings(&drive(&mut e, 4.7, Input::Tick));
+    assert_eq!(w.len(), 1);
+    assert!(
+        w[0].starts_with("slot 9 passed") && w[0].ends_with("(1 more since the last report)"),
+        "{}",
+        w[0]
+    );
+    assert_eq!(e.flown().slots, 10);
 }
 
 /// The slot boundaries a scripted clock ticks at (`bench --anytime`, the replay) are where

@@ -429,13 +429,13 @@ impl Driver {
     /// Ticks the engine at every slot boundary up to `until` (at most `cap` ticks).
     fn advance_to(&mut self, until: f64, cap: u64) -> Result<(), BagError> {
         for _ in 0..cap {
-            let Some(b) = self.engine.next_boundary_s(self.now) else {
-                return Ok(());
-            };
-            if self.engine.is_complete() || b > until {
+            if self.engine.is_complete() {
                 return Ok(());
             }
-            self.handle(b, Input::Tick)?;
+            match self.engine.next_boundary_s(self.now) {
+                Some(b) if b <= until => self.handle(b, Input::Tick)?,
+                _ => return Ok(()),
+            }
         }
         Ok(())
     }

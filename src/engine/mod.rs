@@ -19,6 +19,7 @@
 //! - After the last slot the mission is complete and no setpoint is sent; the replan service
 //!   then starts a new mission of `horizon_s` from where the UAV is.
 
+mod clock;
 pub mod fallback;
 mod ledger;
 pub mod leg;
@@ -276,6 +277,11 @@ pub struct Engine {
     /// Per input: when its last refusal was logged (mission clock, s) and how many were
     /// refused since without a log line.
     rejection_logs: BTreeMap<String, (f64, u32)>,
+    /// When slots missed by the ticks were last logged (mission clock, s), and how many were
+    /// missed since without a log line.
+    missed_slot_log: (Option<f64>, u32),
+    /// Whether the staged plan arrived before its first slot began (else it came late).
+    staged_in_time: bool,
     /// Scenario to plan with next (latest parameters and positions).
     wanted: Scenario,
     mission_start_s: Option<f64>,
@@ -331,6 +337,8 @@ impl Engine {
             last_setpoint_slot: 0,
             odometry: None,
             rejection_logs: BTreeMap::new(),
+            missed_slot_log: (None, 0),
+            staged_in_time: false,
             next_id: 1,
             next_plan_id: 1,
             complete: false,
@@ -448,7 +456,7 @@ impl Engine {
 
     /// Current mission slot (1-based) at `now_s`, if the mission has started.
     pub fn slot_at(&self, now_s: f64) -> Option<u32> {
-        Some(slot_number(
+        Some(clock::slot_number(
             self.mission_start_s?,
             now_s,
             self.wanted.slot_s,
@@ -459,13 +467,9 @@ impl Engine {
     /// gives the next slot, if the mission has started. `start + k * slot_s` can round to a
     /// hair before it, where a tick would find the slot it already ticked and the next tick
     /// a slot later, one slot never ticked.
+    /// `None` also where no next slot can be told (a clock past the last representable one).
     pub fn next_boundary_s(&self, now_s: f64) -> Option<f64> {
-        let k = self.slot_at(now_s)?;
-        let mut b = self.mission_start_s? + f64::from(k) * self.wanted.slot_s;
-        while self.slot_at(b).is_some_and(|j| j <= k) {
-            b = b.next_up();
-        }
-        Some(b)
+        clock::next_boundary_s(self.mission_start_s?, now_s, self.wanted.slot_s)
     }
 
     /// Handles one input at mission-clock time `now_s`.
@@ -1172,6 +1176,7 @@ impl Engine {
             self.final_velocity = outcome.plan.velocity_mps.last().copied();
             self.publish(active, out);
         } else {
+            self.staged_in_time = self.slot_at(now_s).is_some_and(|k| k < active.first_slot);
             self.staged = Some(active);
         }
     }
@@ -1225,7 +1230,7 @@ impl Engine {
         if k <= self.last_setpoint_slot || self.complete {
             return;
         }
-        self.count_missed_slots(k, out);
+        self.count_missed_slots(now_s, k, out);
         if k > self.mission_slots {
             self.complete = true;
             self.diag.mission_complete = true;
@@ -1252,6 +1257,19 @@ impl Engine {
             } else if st.first_slot == k {
                 self.late_factor = 1;
                 self.publish(st, out);
+            } else if st.first_slot < k && self.staged_in_time {
+                // Ready in time, but no tick came while its slot began: the solve was not
+                // slow, so the lead stays as it was.
+                self.diag.solver_status = "replan missed its slot (no tick)".into();
+                out.push(Output::Log(
+                    Level::Warn,
+                    format!(
+                        "plan for '{}' was ready for slot {}, but no tick came while it began; \
+                         replanning again",
+                        st.trigger, st.first_slot
+                    ),
+                ));
+                self.next_leg = st.leg;
             } else if st.first_slot < k {
                 self.diag.solver_status = "replan arrived late".into();
                 self.late_factor = (self.late_factor * 2).min(MAX_LEAD_SLOTS);
@@ -1280,9 +1298,12 @@ impl Engine {
     /// slot): the UAV flew them under the plan in force, whose setpoints it still had, so they
     /// count as flown, as the slots a resumed node missed do (`state`). Left out, their
     /// energy would return to the budgets of the next replan.
-    fn count_missed_slots(&mut self, k: u32, out: &mut Vec<Output>) {
+    /// Logged at most every [`REJECTION_LOG_PERIOD_S`] of the mission clock, with how many
+    /// slots were missed meanwhile: a simulated clock faster than the door's ticks misses
+    /// slots at every message.
+    fn count_missed_slots(&mut self, now_s: f64, k: u32, out: &mut Vec<Output>) {
         let from = self.last_setpoint_slot + 1;
-        let to = (k - 1).min(self.mission_slots);
+        let to = k.saturating_sub(1).min(self.mission_slots);
         if to < from {
             return;
         }
@@ -1292,11 +1313,27 @@ impl Engine {
             }
         }
         self.last_setpoint_slot = to;
+        let (last_s, quiet) = self.missed_slot_log;
+        if last_s.is_some_and(|t| now_s - t < REJECTION_LOG_PERIOD_S && now_s >= t) {
+            self.missed_slot_log.1 = quiet + (to - from + 1);
+            return;
+        }
         let plan = self.current.as_ref().map_or(0, |c| c.plan_id);
+        let slots = if from == to {
+            format!("slot {from}")
+        } else {
+            format!("slots {from}..{to}")
+        };
+        let since = if quiet > 0 {
+            format!(" ({quiet} more since the last report)")
+        } else {
+            String::new()
+        };
         out.push(Output::Log(
             Level::Warn,
-            format!("slots {from}..{to} passed without a tick: counted as flown under plan {plan}"),
+            format!("{slots} passed without a tick: counted as flown under plan {plan}{since}"),
         ));
+        self.missed_slot_log = (Some(now_s), 0);
     }
 
     /// Adds the slot of a sent setpoint to the ledger, as the model evaluated it for the
@@ -1333,16 +1370,6 @@ impl Engine {
             receive_fraction: *p.receive_fraction.get(i)?,
         })
     }
-}
-
-/// Mission slot (1-based) at `now_s` of a mission whose slot 1 starts at `start_s`: slot 1
-/// before the start, and saturating, so a clock far past the start gives the last
-/// representable slot.
-fn slot_number(start_s: f64, now_s: f64, slot_s: f64) -> u32 {
-    let slots = ((now_s - start_s) / slot_s)
-        .floor()
-        .clamp(0.0, f64::from(u32::MAX - 1));
-    slots as u32 + 1
 }
 
 fn too_many_eavesdroppers(n: usize) -> String {

@@ -376,7 +376,7 @@ fn check(
     }
     // Slots on the saved mission's clock: what was sent cannot be ahead of now, and a
     // mission marked complete must be over.
-    let now_slot = super::slot_number(start, now_s, s.slot_s);
+    let now_slot = super::clock::slot_number(start, now_s, s.slot_s);
     if state.last_setpoint_slot > now_slot {
         return Err(bad(format!(
             "slot {} was sent, but now is slot {now_slot}: another clock?",
