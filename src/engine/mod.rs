@@ -464,10 +464,11 @@ impl Engine {
     }
 
     /// The end of the slot in progress at `now_s`: the first time at which [`Self::slot_at`]
-    /// gives the next slot, if the mission has started. `start + k * slot_s` can round to a
-    /// hair before it, where a tick would find the slot it already ticked and the next tick
-    /// a slot later, one slot never ticked.
-    /// `None` also where no next slot can be told (a clock past the last representable one).
+    /// gives the next slot; `None` before the mission starts or where no next slot can be
+    /// told (a clock past the last representable slot, or not finite). A door that ticks on
+    /// its own clock ticks here: `start + k * slot_s` can round to a hair before it, where a
+    /// tick would find the slot it already ticked and the next tick a slot later, one slot
+    /// never ticked.
     pub fn next_boundary_s(&self, now_s: f64) -> Option<f64> {
         clock::next_boundary_s(self.mission_start_s?, now_s, self.wanted.slot_s)
     }
@@ -1295,9 +1296,10 @@ impl Engine {
     }
 
     /// Slots that began and ended since the last tick (the door was held up for longer than a
-    /// slot): the UAV flew them under the plan in force, whose setpoints it still had, so they
-    /// count as flown, as the slots a resumed node missed do (`state`). Left out, their
-    /// energy would return to the budgets of the next replan.
+    /// slot, or its clock jumped): the UAV flew them under the plan in force, whose setpoints
+    /// it still had, so they count as flown, as the slots a resumed node missed do (`state`).
+    /// Left out, their energy would return to the budgets of the next replan.
+    ///
     /// Logged at most every [`REJECTION_LOG_PERIOD_S`] of the mission clock, with how many
     /// slots were missed meanwhile: a simulated clock faster than the door's ticks misses
     /// slots at every message.
