@@ -319,6 +319,29 @@ def test_sim_time_follows_the_clock(ros):
         node.stop()
 
 
+def test_a_stopped_and_continued_node_keeps_publishing(ros):
+    """Ctrl-Z then `fg`, or a debugger attaching, stops the process: on continue epoll_wait
+    returns EINTR in RustDDS's two event loops, which took it for a failure and left them
+    (patches/rustdds/fixes/0005): the node ran on, counting slots, and sent nothing again."""
+    node = Node_(extra=["-r", "__node:=relay_planner_stopped", "-r", "/relay/setpoint:=/stopped/setpoint"])
+    try:
+        setpoints = []
+        ros.create_subscription(SlotSetpoint, "/stopped/setpoint", setpoints.append, 10)
+        assert spin_until(ros, lambda: len(setpoints) >= 2, 60), node.text()
+        node.proc.send_signal(signal.SIGSTOP)
+        time.sleep(1.5)
+        node.proc.send_signal(signal.SIGCONT)
+        before = max(s.slot for s in setpoints)
+        more = lambda: max(s.slot for s in setpoints) >= before + 3
+        assert spin_until(ros, more, 10), ([s.slot for s in setpoints], node.text())
+        # A subscriber that joins afterwards is discovered and served too.
+        late = []
+        ros.create_subscription(SlotSetpoint, "/stopped/setpoint", late.append, 10)
+        assert spin_until(ros, lambda: len(late) >= 2, 15), node.text()
+    finally:
+        node.stop()
+
+
 def test_largest_plan_crosses_the_wire(ros):
     """A 450-slot plan (well over 64 KB) arrives intact."""
     node = Node_(horizon=450.0, iterations=3, extra=["-r", "__node:=relay_planner_big", "-r", "/relay/plan:=/big/plan"])
