@@ -24,6 +24,7 @@ pub mod fallback;
 mod ledger;
 pub mod leg;
 pub mod state;
+mod throttle;
 
 use std::collections::BTreeMap;
 
@@ -93,8 +94,6 @@ const LEAD_MARGIN: f64 = 1.5;
 const MAX_LEAD_SLOTS: u32 = 1000;
 /// Most slots a cold leg's anchor moves later to find a coarse grid.
 const MAX_ANCHOR_SHIFT: u32 = 4;
-/// Shortest time between two log lines for refusals of the same input, s.
-const REJECTION_LOG_PERIOD_S: f64 = 1.0;
 
 /// What the engine is told.
 #[derive(Debug, Clone, PartialEq)]
@@ -274,12 +273,10 @@ pub enum Output {
 #[derive(Debug, Clone)]
 pub struct Engine {
     config: EngineConfig,
-    /// Per input: when its last refusal was logged (mission clock, s) and how many were
-    /// refused since without a log line.
-    rejection_logs: BTreeMap<String, (f64, u32)>,
-    /// When slots missed by the ticks were last logged (mission clock, s), and how many were
-    /// missed since without a log line.
-    missed_slot_log: (Option<f64>, u32),
+    /// Per input: the log lines of its refusals.
+    rejection_logs: BTreeMap<String, throttle::Throttle>,
+    /// The log lines of slots missed by the ticks.
+    missed_slot_log: throttle::Throttle,
     /// Whether the staged plan arrived before its first slot began (else it came late).
     staged_in_time: bool,
     /// Scenario to plan with next (latest parameters and positions).
@@ -337,7 +334,7 @@ impl Engine {
             last_setpoint_slot: 0,
             odometry: None,
             rejection_logs: BTreeMap::new(),
-            missed_slot_log: (None, 0),
+            missed_slot_log: throttle::Throttle::default(),
             staged_in_time: false,
             next_id: 1,
             next_plan_id: 1,
@@ -667,15 +664,16 @@ impl Engine {
 
     /// Counts a refused input and records it for diagnostics. The first refusal of an input
     /// is logged and reported on diagnostics at once; further ones of the same input are
-    /// logged at most every [`REJECTION_LOG_PERIOD_S`], with how many were refused meanwhile,
-    /// so a 100 Hz odometry stream out of the envelope gives one WARN a second, not 100.
+    /// logged at most every [`throttle::PERIOD_S`], with how many were refused meanwhile.
     fn reject(&mut self, now_s: f64, input: &str, reason: String, out: &mut Vec<Output>) {
         self.diag.inputs_rejected += 1;
-        let last = self.rejection_logs.get(input).copied();
-        let due = last
-            .is_none_or(|(last_s, _)| now_s - last_s >= REJECTION_LOG_PERIOD_S || now_s < last_s);
-        if due {
-            let quiet = last.map_or(0, |(_, n)| n);
+        let reported = self
+            .rejection_logs
+            .entry(input.to_string())
+            .or_default()
+            .report(now_s, 1);
+        let due = reported.is_some();
+        if let Some(quiet) = reported {
             let since = if quiet > 0 {
                 format!(" ({quiet} more refused since the last report)")
             } else {
@@ -685,9 +683,6 @@ impl Engine {
                 Level::Warn,
                 format!("{input} rejected: {reason}{since}"),
             ));
-            self.rejection_logs.insert(input.to_string(), (now_s, 0));
-        } else if let Some(entry) = self.rejection_logs.get_mut(input) {
-            entry.1 += 1;
         }
         self.diag.last_rejection = Some(Rejection {
             input: input.to_string(),
@@ -1300,7 +1295,7 @@ impl Engine {
     /// it still had, so they count as flown, as the slots a resumed node missed do (`state`).
     /// Left out, their energy would return to the budgets of the next replan.
     ///
-    /// Logged at most every [`REJECTION_LOG_PERIOD_S`] of the mission clock, with how many
+    /// Logged at most every [`throttle::PERIOD_S`] of the mission clock, with how many
     /// slots were missed meanwhile: a simulated clock faster than the door's ticks misses
     /// slots at every message.
     fn count_missed_slots(&mut self, now_s: f64, k: u32, out: &mut Vec<Output>) {
@@ -1315,11 +1310,9 @@ impl Engine {
             }
         }
         self.last_setpoint_slot = to;
-        let (last_s, quiet) = self.missed_slot_log;
-        if last_s.is_some_and(|t| now_s - t < REJECTION_LOG_PERIOD_S && now_s >= t) {
-            self.missed_slot_log.1 = quiet + (to - from + 1);
+        let Some(quiet) = self.missed_slot_log.report(now_s, to - from + 1) else {
             return;
-        }
+        };
         let plan = self.current.as_ref().map_or(0, |c| c.plan_id);
         let slots = if from == to {
             format!("slot {from}")
@@ -1335,7 +1328,6 @@ impl Engine {
             Level::Warn,
             format!("{slots} passed without a tick: counted as flown under plan {plan}{since}"),
         ));
-        self.missed_slot_log = (Some(now_s), 0);
     }
 
     /// Adds the slot of a sent setpoint to the ledger, as the model evaluated it for the
