@@ -66,6 +66,10 @@ pub struct RunOptions {
     /// Whether the power, trajectory and joint solves refine each KKT solve iteratively
     /// (see [`REFINEMENT_TOL`]); the schedule LP always does.
     pub kkt_refinement: bool,
+    /// Whether the power, trajectory and joint solves stop at primal and dual residuals of
+    /// their gap tolerance instead of [`FEAS_TOL`] (runs that start near an optimum; the
+    /// schedule LP never does).
+    pub residuals_at_gap: bool,
     /// Name of the run in progress reports.
     pub name: String,
 }
@@ -110,6 +114,7 @@ pub struct Solvers {
     pub power: Solver,
     pub trajectory: Solver,
     pub joint: Solver,
+    accuracy: Accuracy,
 }
 
 /// Duality-gap tolerance of the first conic solves; every step is judged by the model
@@ -123,12 +128,27 @@ const GAP_TOL_END: f64 = 1e-8;
 /// factorising, and every step is validated afterwards.
 const REFINEMENT_TOL: f64 = 1e-9;
 
-fn conic_settings(gap: f64, refinement: bool) -> SolverSettings {
+/// Primal and dual residual tolerance of the solves (Clarabel's default), and the floor of
+/// [`RunOptions::residuals_at_gap`]'s.
+const FEAS_TOL: f64 = 1e-8;
+
+/// How accurately the power, trajectory and joint subproblems are solved.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Accuracy {
+    refinement: bool,
+    residuals_at_gap: bool,
+}
+
+fn conic_settings(gap: f64, acc: Accuracy) -> SolverSettings {
     SolverSettings {
-        refinement,
+        refinement: acc.refinement,
         tol_gap_abs: gap,
         tol_gap_rel: gap,
-        tol_feas: 1e-8,
+        tol_feas: if acc.residuals_at_gap {
+            gap.max(FEAS_TOL)
+        } else {
+            FEAS_TOL
+        },
         refinement_reltol: REFINEMENT_TOL,
         refinement_abstol: REFINEMENT_TOL,
         ..SolverSettings::default()
@@ -137,25 +157,30 @@ fn conic_settings(gap: f64, refinement: bool) -> SolverSettings {
 
 impl Solvers {
     /// Solvers whose conic subproblems start at gap tolerance `gap`, with or without
-    /// iterative refinement (the schedule LP's is always on).
-    pub fn new(gap: f64, refinement: bool) -> Self {
+    /// iterative refinement and with residuals of 1e-8 or of the gap (the schedule LP always
+    /// refines, to residuals of 1e-8).
+    pub fn new(gap: f64, refinement: bool, residuals_at_gap: bool) -> Self {
+        let accuracy = Accuracy {
+            refinement,
+            residuals_at_gap,
+        };
         Solvers {
             schedule: Solver::new(SolverSettings {
                 refinement_reltol: REFINEMENT_TOL,
                 refinement_abstol: REFINEMENT_TOL,
                 ..SolverSettings::default()
             }),
-            power: Solver::new(conic_settings(gap, refinement)),
-            trajectory: Solver::new(conic_settings(gap, refinement)),
-            joint: Solver::new(conic_settings(gap, refinement)),
+            power: Solver::new(conic_settings(gap, accuracy)),
+            trajectory: Solver::new(conic_settings(gap, accuracy)),
+            joint: Solver::new(conic_settings(gap, accuracy)),
+            accuracy,
         }
     }
 
-    /// Sets the gap tolerance of the three conic subproblems (their refinement as it was).
+    /// Sets the gap tolerance of the three conic subproblems (their accuracy as it was).
     fn set_gap(&mut self, gap: f64) {
         for s in [&mut self.power, &mut self.trajectory, &mut self.joint] {
-            let refinement = s.settings().refinement;
-            s.set_settings(conic_settings(gap, refinement));
+            s.set_settings(conic_settings(gap, self.accuracy));
         }
     }
 }
@@ -359,7 +384,7 @@ pub fn run(
 ) -> Result<RunResult, PlanError> {
     let s = ctx.scenario;
     let blocks = opts.blocks;
-    let mut sol = Solvers::new(opts.gap_start, opts.kkt_refinement);
+    let mut sol = Solvers::new(opts.gap_start, opts.kkt_refinement, opts.residuals_at_gap);
     let mut cur = start;
     repair(ctx, &mut cur);
     let mut see = score_obs(ctx, &cur, obs).unwrap_or(f64::NEG_INFINITY);
@@ -533,6 +558,33 @@ mod tests {
     }
 
     #[test]
+    fn residuals_at_gap_follow_the_gap_down_to_1e_8_and_the_lp_keeps_1e_8() {
+        let mut at_gap = Solvers::new(GAP_TOL_START, false, true);
+        let mut fixed = Solvers::new(GAP_TOL_START, true, false);
+        let joint = |sv: &Solvers| {
+            let st = sv.joint.settings();
+            (st.refinement, st.tol_gap_rel, st.tol_feas)
+        };
+        assert_eq!(joint(&at_gap), (false, GAP_TOL_START, GAP_TOL_START));
+        assert_eq!(joint(&fixed), (true, GAP_TOL_START, FEAS_TOL));
+        // Tightening the gap tightens the residuals with it, down to 1e-8, and keeps the
+        // refinement as it was.
+        at_gap.set_gap(1e-6);
+        fixed.set_gap(1e-6);
+        for sv in [&at_gap.power, &at_gap.trajectory, &at_gap.joint] {
+            assert_eq!(
+                (sv.settings().refinement, sv.settings().tol_feas),
+                (false, 1e-6)
+            );
+        }
+        assert_eq!(joint(&fixed), (true, 1e-6, FEAS_TOL));
+        at_gap.set_gap(1e-10);
+        assert_eq!(joint(&at_gap), (false, 1e-10, FEAS_TOL));
+        let lp = at_gap.schedule.settings();
+        assert_eq!((lp.refinement, lp.tol_feas), (true, FEAS_TOL));
+    }
+
+    #[test]
     fn a_run_of_one_power_step_converges_only_on_a_stall_with_two() {
         use crate::model::Scenario;
         use crate::planner::{mission::Mission, starts_with_step, Design, StartSet};
@@ -572,6 +624,7 @@ mod tests {
             cones: Cones::Symmetric,
             momentum_across_schedules: true,
             kkt_refinement: false,
+            residuals_at_gap: true,
             name: "test".into(),
         };
         let counter = PowerSolves(std::sync::Mutex::new((0, Vec::new())));

@@ -271,8 +271,9 @@ const FINE_POWER_STEPS: usize = 1;
 const FINE_CONES: Cones = Cones::Symmetric;
 
 /// The outer iteration of a run that starts near an optimum (a multilevel fine run, a warm
-/// replan) with the joint step: one power step until the run first stalls, then two, and
-/// the joint step in second-order cones. Plain Algorithm 1 keeps its own.
+/// replan) with the joint step: one power step until the run first stalls, then two, the
+/// joint step in second-order cones, and solves that stop at residuals of their gap
+/// tolerance (`docs/DESIGN.md`, solver accuracy). Plain Algorithm 1 keeps its own.
 fn near_optimum(base: &algorithm::RunOptions) -> algorithm::RunOptions {
     if base.step != Step5::Joint {
         return base.clone();
@@ -281,6 +282,7 @@ fn near_optimum(base: &algorithm::RunOptions) -> algorithm::RunOptions {
         power_steps: FINE_POWER_STEPS,
         power_steps_to_converge: algorithm::POWER_STEPS,
         cones: FINE_CONES,
+        residuals_at_gap: true,
         ..base.clone()
     }
 }
@@ -755,6 +757,9 @@ fn run_options(s: &Scenario, design: Design) -> algorithm::RunOptions {
         // solver accuracy); plain Algorithm 1 and the fixed-trajectory designs, the baselines
         // it is measured against, keep it.
         kkt_refinement: !(design == Design::Proposed && s.joint_step),
+        // Only runs that start near an optimum loosen the residuals with the gap
+        // ([`near_optimum`]); the coarse climbs decide the basin and keep 1e-8.
+        residuals_at_gap: false,
         name: String::new(),
     }
 }
