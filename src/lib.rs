@@ -4,6 +4,10 @@
 //! [`conic`] a small modelling layer over Clarabel, [`planner`] the paper's Algorithm 1,
 //! [`params`] the ROS 2 parameter files, [`output`] and [`plot`] the CLI's artefacts.
 
+// Slot loops index several per-slot arrays (positions, powers, lambda) by the paper's slot
+// index, as its equations do; an iterator over one of them would hide that.
+#![allow(clippy::needless_range_loop)]
+
 pub mod bag;
 pub mod bench;
 pub mod cli;

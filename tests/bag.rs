@@ -544,7 +544,8 @@ fn static_positions_never_replan() {
 #[test]
 fn make_bag_refuses_options_out_of_range_before_writing() {
     let dir = tempfile::tempdir().unwrap();
-    let cases: [(&str, fn(&mut MakeOptions)); 7] = [
+    type Case = (&'static str, fn(&mut MakeOptions));
+    let cases: [Case; 7] = [
         ("--duration-s", |o| o.duration_s = f64::INFINITY),
         ("--rate-hz", |o| o.rate_hz = f64::INFINITY),
         ("--clock-hz", |o| o.clock_hz = f64::INFINITY),

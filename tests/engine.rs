@@ -1388,7 +1388,8 @@ fn a_state_of_another_node_mission_or_format_or_one_that_breaks_a_limit_is_refus
     let err = resume(state.clone(), -5.0).unwrap_err();
     assert!(err.to_string().contains("another clock"), "{err}");
     // Each field that could make the resumed mission misbehave, out of its range.
-    let cases: Vec<(&str, fn(&mut MissionState))> = vec![
+    type Case = (&'static str, fn(&mut MissionState));
+    let cases: Vec<Case> = vec![
         ("another clock", |s| s.mission_start_s = -1e300),
         ("was sent, but now is slot", |s| s.last_setpoint_slot = 30),
         ("marked complete", |s| s.complete = true),

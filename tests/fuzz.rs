@@ -74,12 +74,12 @@ enum Mutation {
 fn mutation() -> impl Strategy<Value = Mutation> {
     let pos = any::<usize>();
     prop_oneof![
-        (pos.clone(), 1u8..).prop_map(|(p, b)| Mutation::Flip(p, b)),
-        (pos.clone(), any::<u8>()).prop_map(|(p, b)| Mutation::Set(p, b)),
-        (pos.clone(), proptest::collection::vec(any::<u8>(), 1..16))
+        (pos, 1u8..).prop_map(|(p, b)| Mutation::Flip(p, b)),
+        (pos, any::<u8>()).prop_map(|(p, b)| Mutation::Set(p, b)),
+        (pos, proptest::collection::vec(any::<u8>(), 1..16))
             .prop_map(|(p, b)| Mutation::Insert(p, b)),
-        (pos.clone(), 1usize..64).prop_map(|(p, n)| Mutation::Delete(p, n)),
-        pos.clone().prop_map(Mutation::Truncate),
+        (pos, 1usize..64).prop_map(|(p, n)| Mutation::Delete(p, n)),
+        pos.prop_map(Mutation::Truncate),
         (
             pos,
             prop_oneof![Just(0u32), Just(u32::MAX), Just(0x7fff_ffff), any::<u32>()]
@@ -517,9 +517,11 @@ fn write_corpus() {
         .encode_cdr()
         .unwrap(),
     );
-    let mut odo = Odometry::default();
-    odo.header = header();
-    odo.child_frame_id = "base_link".into();
+    let mut odo = Odometry {
+        header: header(),
+        child_frame_id: "base_link".into(),
+        ..Default::default()
+    };
     odo.pose.pose = pose(-880.0, -200.0);
     odo.twist.twist.linear.x = 25.0;
     put("odometry", odo.encode_cdr().unwrap());

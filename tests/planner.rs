@@ -337,7 +337,11 @@ fn a_converged_coarse_climb_is_restarted_from_its_trajectory_and_the_better_fini
     let history = profile.history();
     let see_at = |run: &str, first: bool| {
         let mut points = history.iter().filter(|p| p.run == run);
-        let p = if first { points.next() } else { points.last() };
+        let p = if first {
+            points.next()
+        } else {
+            points.next_back()
+        };
         p.unwrap_or_else(|| panic!("no run '{run}'"))
             .see_bits_per_joule
     };
@@ -502,8 +506,7 @@ fn a_warm_replan_also_climbs_on_the_coarse_grid_and_the_better_is_kept() {
     let last_of = |run: &str| {
         history
             .iter()
-            .filter(|p| p.run == run)
-            .last()
+            .rfind(|p| p.run == run)
             .map(|p| (p.iteration, p.slots, p.see_bits_per_joule))
             .unwrap_or_else(|| panic!("no run '{run}'"))
     };

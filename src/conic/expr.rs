@@ -45,7 +45,7 @@ impl Affine {
     }
 
     /// `sum coef_i * var_i`.
-    pub fn sum<'a>(terms: impl IntoIterator<Item = (Var, f64)>) -> Self {
+    pub fn sum(terms: impl IntoIterator<Item = (Var, f64)>) -> Self {
         Affine {
             terms: terms.into_iter().map(|(v, c)| (v.0, c)).collect(),
             constant: 0.0,

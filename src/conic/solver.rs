@@ -204,7 +204,7 @@ fn assemble(model: &Model) -> Assembled {
         }
     }
     let m = b.len();
-    triplets.sort_by(|x, y| (x.0, x.1).cmp(&(y.0, y.1)));
+    triplets.sort_by_key(|x| (x.0, x.1));
     let mut colptr = vec![0usize; n + 1];
     let mut rowval = Vec::with_capacity(triplets.len());
     let mut nzval: Vec<f64> = Vec::with_capacity(triplets.len());

@@ -55,13 +55,10 @@ impl Kinematics {
         m.eq(Affine::from(k.qy[0]) - q0.y);
         m.eq(Affine::from(k.qx[n]) - qf.x);
         m.eq(Affine::from(k.qy[n]) - qf.y);
-        match ctx.mission.start_velocity_mps {
-            Some(v0) => {
-                let v0 = v0 / u.velocity_mps;
-                m.eq(Affine::from(k.vx[0]) - v0.x);
-                m.eq(Affine::from(k.vy[0]) - v0.y);
-            }
-            None => {}
+        if let Some(v0) = ctx.mission.start_velocity_mps {
+            let v0 = v0 / u.velocity_mps;
+            m.eq(Affine::from(k.vx[0]) - v0.x);
+            m.eq(Affine::from(k.vy[0]) - v0.y);
         }
         match ctx.mission.final_velocity_mps {
             Some(vf) => {

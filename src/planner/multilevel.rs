@@ -32,7 +32,7 @@ const MAX_COARSE_SLOT_S: f64 = 5.0;
 pub fn factor(s: &Scenario, mission: &Mission) -> Option<usize> {
     let n = mission.slots;
     let max_f = ((MAX_COARSE_SLOT_S / s.slot_s + 1e-9).floor() as usize).min(n / MIN_COARSE_SLOTS);
-    (2..=max_f).rev().find(|&f| n % f == 0)
+    (2..=max_f).rev().find(|&f| n.is_multiple_of(f))
 }
 
 /// The scenario and mission on the grid with slots `f` times longer.
