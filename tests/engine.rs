@@ -434,6 +434,71 @@ fn a_speed_limit_lowered_in_flight_binds_on_the_replanned_slots() {
     assert!(last.velocity_mps.norm() <= v_max * (1.0 + 1e-6));
 }
 
+#[test]
+fn a_fallback_staged_for_a_slot_the_door_ticked_past_takes_over_from_the_slot_that_begins_now() {
+    let mut e = Engine::new(
+        short(),
+        EngineConfig {
+            replan_threshold_m: 10.0,
+            min_replan_interval_s: 0.0,
+        },
+    );
+    start(&mut e);
+    drive(&mut e, 1.0, Input::Tick);
+    let flown = e.current().expect("plan").clone();
+    let fastest = flown
+        .plan
+        .velocity_mps
+        .iter()
+        .map(|v| v.norm())
+        .fold(0.0, f64::max);
+    let mut lowered = e.scenario().clone();
+    lowered.v_max_mps = (fastest - 2.0).max(25.0);
+    let v_max = lowered.v_max_mps;
+    // The fallback is staged for slot 3 ...
+    let out = drive(
+        &mut e,
+        1.5,
+        Input::ParameterSet {
+            name: "v_max_mps".into(),
+            scenario: Box::new(lowered),
+        },
+    );
+    assert!(
+        out.iter().any(|o| matches!(o, Output::Log(_, m)
+            if m.contains("flying the fallback from slot 3"))),
+        "{out:?}"
+    );
+    // ... but the next tick comes in slot 5: slots 3 and 4 were flown under plan 1, whose
+    // setpoints the UAV had, and the fallback starts where that plan is when slot 5 begins.
+    let out = drive(&mut e, 4.2, Input::Tick);
+    assert!(
+        out.iter().any(|o| matches!(o, Output::Log(_, m)
+            if m == "slots 3..4 passed without a tick: counted as flown under plan 1")),
+        "{out:?}"
+    );
+    let p = plans(&out);
+    assert_eq!(p.len(), 1, "{out:?}");
+    let fb = p[0];
+    assert_eq!(
+        (fb.trigger.as_str(), fb.first_slot),
+        ("fallback: parameter v_max_mps", 5)
+    );
+    assert!(fb.status.starts_with("fallback"), "{}", fb.status);
+    assert!(fb.plan_id > flown.plan_id);
+    let i = (5 - flown.first_slot) as usize;
+    assert!((fb.plan.position_m[0] - flown.plan.position_m[i]).norm() < 1e-9);
+    assert!((fb.plan.velocity_mps[0] - flown.plan.velocity_mps[i]).norm() < 1e-9);
+    assert_eq!(fb.plan.position_m.len(), flown.plan.position_m.len() - i);
+    // Slot 5's setpoint is the fallback's, no faster than the UAV was going or the new limit.
+    let sp = setpoints(&out);
+    assert_eq!(sp.len(), 1, "{out:?}");
+    assert_eq!((sp[0].plan_id, sp[0].slot), (fb.plan_id, 5));
+    let at_set = fb.plan.velocity_mps[0].norm().max(v_max);
+    assert!(sp[0].velocity_mps.norm() <= at_set + 1e-9);
+    assert_eq!(e.current().map(|c| c.plan_id), Some(fb.plan_id));
+}
+
 /// Flies a whole mission with an eavesdropper walking 5 m/s (a replan every other slot) and
 /// returns every setpoint sent and the engine.
 fn fly_with_a_walking_eavesdropper(s: Scenario) -> (Vec<relay_planner::engine::Setpoint>, Engine) {
