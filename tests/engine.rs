@@ -474,7 +474,8 @@ fn a_fallback_staged_for_a_slot_the_door_ticked_past_takes_over_from_the_slot_th
     let out = drive(&mut e, 4.2, Input::Tick);
     assert!(
         out.iter().any(|o| matches!(o, Output::Log(_, m)
-            if m == "slots 3..4 passed without a tick: counted as flown under plan 1")),
+            if m == "slots 3..4 passed without a tick (the clock moved 2.700 s since the last \
+                     input, at 1.500 s): counted as flown under plan 1")),
         "{out:?}"
     );
     let p = plans(&out);
@@ -715,7 +716,11 @@ fn slots_missed_within_a_second_are_reported_in_the_next_line() {
     // Slots of 0.5 s: 2.6 s is slot 6, 3.55 s slot 8, 4.7 s slot 10.
     assert_eq!(
         warnings(&drive(&mut e, 1.0, Input::Tick)),
-        vec!["slot 2 passed without a tick: counted as flown under plan 1".to_string()]
+        vec![
+            "slot 2 passed without a tick (the clock moved 1.000 s since the last input, at \
+             0.000 s): counted as flown under plan 1"
+                .to_string()
+        ]
     );
     assert_eq!(warnings(&drive(&mut e, 2.6, Input::Tick)).len(), 1);
     assert!(warnings(&drive(&mut e, 3.55, Input::Tick)).is_empty());
@@ -727,6 +732,52 @@ fn slots_missed_within_a_second_are_reported_in_the_next_line() {
         w[0]
     );
     assert_eq!(e.flown().slots, 10);
+}
+
+/// A clock gone back (a simulation reset, a bag played again) leaves the slots sent flown:
+/// the next setpoint goes when its slot begins on the new clock, and the node says so once.
+#[test]
+fn a_clock_gone_back_holds_the_setpoints_until_the_next_slot_and_says_why() {
+    let mut e = Engine::new(short(), replanning());
+    start(&mut e);
+    for now in [1.0, 2.0, 3.0] {
+        drive(&mut e, now, Input::Tick);
+    }
+    assert_eq!(e.flown().slots, 4);
+    let logs = |out: &[Output]| -> Vec<String> {
+        out.iter()
+            .filter_map(|o| match o {
+                Output::Log(_, m) => Some(m.clone()),
+                _ => None,
+            })
+            .collect()
+    };
+    let out = drive(&mut e, 1.5, Input::Tick);
+    assert_eq!(
+        logs(&out),
+        vec![
+            "the clock went back 1.500 s, from 3.000 s to 1.500 s (slot 2), after slot 4's \
+             setpoint was sent: slot 5's setpoint goes when it begins, at 4.000 s"
+                .to_string()
+        ]
+    );
+    assert!(setpoints(&out).is_empty(), "{out:?}");
+    // Forward again before slot 5: nothing to send or say.
+    let quiet = |out: &[Output]| setpoints(out).is_empty() && logs(out).is_empty();
+    for now in [2.5, 3.5] {
+        let out = drive(&mut e, now, Input::Tick);
+        assert!(quiet(&out), "{out:?}");
+    }
+    let out = drive(&mut e, 4.0, Input::Tick);
+    let sent: Vec<u32> = setpoints(&out).iter().map(|sp| sp.slot).collect();
+    assert_eq!(sent, vec![5]);
+    assert!(logs(&out).is_empty(), "{out:?}");
+    // Back within the slot in progress costs nothing: its setpoint is out either way.
+    for now in [4.6, 4.2] {
+        let out = drive(&mut e, now, Input::Tick);
+        assert!(quiet(&out), "{out:?}");
+    }
+    assert_eq!(e.flown().slots, 5);
 }
 
 /// The slot boundaries a scripted clock ticks at (`bench --anytime`, the replay) are where

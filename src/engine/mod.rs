@@ -277,6 +277,11 @@ pub struct Engine {
     rejection_logs: BTreeMap<String, throttle::Throttle>,
     /// The log lines of slots missed by the ticks.
     missed_slot_log: throttle::Throttle,
+    /// The door's clock at the last input, s: how far it moved when slots are missed, and
+    /// whether it went back.
+    clock_s: Option<f64>,
+    /// The log lines of a clock gone back.
+    clock_back_log: throttle::Throttle,
     /// Whether the staged plan arrived before its first slot began (else it came late).
     staged_in_time: bool,
     /// Scenario to plan with next (latest parameters and positions).
@@ -335,6 +340,8 @@ impl Engine {
             odometry: None,
             rejection_logs: BTreeMap::new(),
             missed_slot_log: throttle::Throttle::default(),
+            clock_s: None,
+            clock_back_log: throttle::Throttle::default(),
             staged_in_time: false,
             next_id: 1,
             next_plan_id: 1,
@@ -1222,11 +1229,15 @@ impl Engine {
     }
 
     fn tick(&mut self, now_s: f64, out: &mut Vec<Output>) {
+        let previous_s = self.clock_s.replace(now_s);
         let Some(k) = self.slot_at(now_s) else { return };
+        if let Some(prev_s) = previous_s.filter(|&p| now_s < p) {
+            self.clock_went_back(prev_s, now_s, k, out);
+        }
         if k <= self.last_setpoint_slot || self.complete {
             return;
         }
-        self.count_missed_slots(now_s, k, out);
+        self.count_missed_slots(now_s, previous_s, k, out);
         if k > self.mission_slots {
             self.complete = true;
             self.diag.mission_complete = true;
@@ -1298,7 +1309,13 @@ impl Engine {
     /// Logged at most every [`throttle::PERIOD_S`] of the mission clock, with how many
     /// slots were missed meanwhile: a simulated clock faster than the door's ticks misses
     /// slots at every message.
-    fn count_missed_slots(&mut self, now_s: f64, k: u32, out: &mut Vec<Output>) {
+    fn count_missed_slots(
+        &mut self,
+        now_s: f64,
+        previous_s: Option<f64>,
+        k: u32,
+        out: &mut Vec<Output>,
+    ) {
         let from = self.last_setpoint_slot + 1;
         let to = k.saturating_sub(1).min(self.mission_slots);
         if to < from {
@@ -1319,6 +1336,12 @@ impl Engine {
         } else {
             format!("slots {from}..{to}")
         };
+        let moved = previous_s.map_or(String::new(), |p| {
+            format!(
+                " (the clock moved {:.3} s since the last input, at {p:.3} s)",
+                now_s - p
+            )
+        });
         let since = if quiet > 0 {
             format!(" ({quiet} more since the last report)")
         } else {
@@ -1326,7 +1349,40 @@ impl Engine {
         };
         out.push(Output::Log(
             Level::Warn,
-            format!("{slots} passed without a tick: counted as flown under plan {plan}{since}"),
+            format!(
+                "{slots} passed without a tick{moved}: counted as flown under plan {plan}{since}"
+            ),
+        ));
+    }
+
+    /// The door's clock went back (a simulation reset, a bag played again): the slots sent
+    /// stay flown, and the next setpoint goes when its slot begins on the new clock, so the
+    /// node is silent until then and says why. Logged at most every
+    /// [`throttle::PERIOD_S`].
+    fn clock_went_back(&mut self, prev_s: f64, now_s: f64, k: u32, out: &mut Vec<Output>) {
+        // Back within the slot in progress costs nothing: its setpoint is out either way.
+        if self.complete || k >= self.last_setpoint_slot {
+            return;
+        }
+        if self.clock_back_log.report(now_s, 1).is_none() {
+            return;
+        }
+        let sent = self.last_setpoint_slot;
+        let resume = match self.mission_start_s {
+            Some(start) if sent < self.mission_slots => format!(
+                "slot {}'s setpoint goes when it begins, at {:.3} s",
+                sent + 1,
+                start + f64::from(sent) * self.wanted.slot_s
+            ),
+            _ => "no setpoint is left to send".to_string(),
+        };
+        out.push(Output::Log(
+            Level::Warn,
+            format!(
+                "the clock went back {:.3} s, from {prev_s:.3} s to {now_s:.3} s (slot {k}), \
+                 after slot {sent}'s setpoint was sent: {resume}",
+                prev_s - now_s
+            ),
         ));
     }
 
