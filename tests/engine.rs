@@ -762,9 +762,10 @@ fn a_clock_gone_back_holds_the_setpoints_until_the_next_slot_and_says_why() {
         ]
     );
     assert!(setpoints(&out).is_empty(), "{out:?}");
-    // Forward again before slot 5: nothing to send or say.
+    // Forward again before slot 5, and back again within the same hold (a looped bag, two
+    // clocks taking turns): nothing more to send or say.
     let quiet = |out: &[Output]| setpoints(out).is_empty() && logs(out).is_empty();
-    for now in [2.5, 3.5] {
+    for now in [2.5, 3.5, 1.5, 3.5] {
         let out = drive(&mut e, now, Input::Tick);
         assert!(quiet(&out), "{out:?}");
     }
@@ -778,6 +779,10 @@ fn a_clock_gone_back_holds_the_setpoints_until_the_next_slot_and_says_why() {
         assert!(quiet(&out), "{out:?}");
     }
     assert_eq!(e.flown().slots, 5);
+    // A hold after that one is told again.
+    let out = drive(&mut e, 1.5, Input::Tick);
+    assert_eq!(logs(&out).len(), 1, "{out:?}");
+    assert!(logs(&out)[0].contains("slot 6's setpoint goes"), "{out:?}");
 }
 
 /// The slot boundaries a scripted clock ticks at (`bench --anytime`, the replay) are where

@@ -280,8 +280,9 @@ pub struct Engine {
     /// The door's clock at the last input, s: how far it moved when slots are missed, and
     /// whether it went back.
     clock_s: Option<f64>,
-    /// The log lines of a clock gone back.
-    clock_back_log: throttle::Throttle,
+    /// The last slot whose setpoint was out when a clock gone back was last logged: one
+    /// line per hold, however often the clock goes back again before the next setpoint.
+    clock_back_logged: Option<u32>,
     /// Whether the staged plan arrived before its first slot began (else it came late).
     staged_in_time: bool,
     /// Scenario to plan with next (latest parameters and positions).
@@ -341,7 +342,7 @@ impl Engine {
             rejection_logs: BTreeMap::new(),
             missed_slot_log: throttle::Throttle::default(),
             clock_s: None,
-            clock_back_log: throttle::Throttle::default(),
+            clock_back_logged: None,
             staged_in_time: false,
             next_id: 1,
             next_plan_id: 1,
@@ -1357,17 +1358,16 @@ impl Engine {
 
     /// The door's clock went back (a simulation reset, a bag played again): the slots sent
     /// stay flown, and the next setpoint goes when its slot begins on the new clock, so the
-    /// node is silent until then and says why. Logged at most every
-    /// [`throttle::PERIOD_S`].
+    /// node is silent until then and says why, once per hold: a looped bag or two clocks
+    /// taking turns go back again and again, at times the throttle of the other warnings
+    /// (on the same clock) cannot tell apart.
     fn clock_went_back(&mut self, prev_s: f64, now_s: f64, k: u32, out: &mut Vec<Output>) {
-        // Back within the slot in progress costs nothing: its setpoint is out either way.
-        if self.complete || k >= self.last_setpoint_slot {
-            return;
-        }
-        if self.clock_back_log.report(now_s, 1).is_none() {
-            return;
-        }
         let sent = self.last_setpoint_slot;
+        // Back within the slot in progress costs nothing: its setpoint is out either way.
+        if self.complete || k >= sent || self.clock_back_logged == Some(sent) {
+            return;
+        }
+        self.clock_back_logged = Some(sent);
         let resume = match self.mission_start_s {
             Some(start) if sent < self.mission_slots => format!(
                 "slot {}'s setpoint goes when it begins, at {:.3} s",
