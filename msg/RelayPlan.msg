@@ -20,7 +20,8 @@ float64 secrecy_bits
 float64 energy_j
 # Secure bits held by the relay before first_slot, bit.
 float64 buffered_bits_at_start
-# Outer iterations of Algorithm 1.
+# Outer iterations of Algorithm 1 on the mission's slots (for a plan first climbed on a
+# coarser slot grid, those of its finish on the mission's slots).
 uint32 iterations
 # Wall time of the solve, s.
 float64 solve_time_s

@@ -35,7 +35,8 @@ pub struct PlanMeta<'a> {
     pub slot_s: f64,
     /// Flight altitude, m (the z of every waypoint).
     pub altitude_m: f64,
-    /// Outer iterations of Algorithm 1.
+    /// Outer iterations of Algorithm 1 on the mission's slots (for a plan first climbed on a
+    /// coarser slot grid, those of its finish on the mission's slots).
     pub iterations: u32,
     /// Wall time of the solve, s.
     pub solve_time_s: f64,

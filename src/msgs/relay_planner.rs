@@ -61,7 +61,8 @@ pub struct RelayPlan {
     pub energy_j: f64,
     /// Secure bits held by the relay before `first_slot`, bit.
     pub buffered_bits_at_start: f64,
-    /// Outer iterations of Algorithm 1.
+    /// Outer iterations of Algorithm 1 on the mission's slots (for a plan first climbed on a
+    /// coarser slot grid, those of its finish on the mission's slots).
     pub iterations: u32,
     /// Wall time of the solve, s.
     pub solve_time_s: f64,
