@@ -346,8 +346,11 @@ fn a_trigger_late_in_a_slot_leads_by_a_slot_more_when_the_solve_needs_more_than_
     }
 }
 
-#[test]
-fn a_speed_limit_lowered_in_flight_binds_on_the_replanned_slots() {
+/// An engine that has sent slot 2 of its start-up plan, told at 1.5 s of a speed limit
+/// 2 m/s below that plan's fastest (at least 25 m/s): the engine, the plan in force before
+/// the set, the new limit and the set's outputs.
+fn speed_limit_lowered_in_slot_2() -> (Engine, relay_planner::engine::ActivePlan, f64, Vec<Output>)
+{
     let mut e = Engine::new(
         short(),
         EngineConfig {
@@ -357,20 +360,17 @@ fn a_speed_limit_lowered_in_flight_binds_on_the_replanned_slots() {
     );
     start(&mut e);
     drive(&mut e, 1.0, Input::Tick);
-    let fastest = e
-        .current()
-        .map(|c| {
-            c.plan
-                .velocity_mps
-                .iter()
-                .map(|v| v.norm())
-                .fold(0.0, f64::max)
-        })
-        .expect("plan");
+    let flown = e.current().expect("plan").clone();
+    let fastest = flown
+        .plan
+        .velocity_mps
+        .iter()
+        .map(|v| v.norm())
+        .fold(0.0, f64::max);
     let mut lowered = e.scenario().clone();
     lowered.v_max_mps = (fastest - 2.0).max(25.0);
     let v_max = lowered.v_max_mps;
-    let mut out = drive(
+    let out = drive(
         &mut e,
         1.5,
         Input::ParameterSet {
@@ -378,6 +378,12 @@ fn a_speed_limit_lowered_in_flight_binds_on_the_replanned_slots() {
             scenario: Box::new(lowered),
         },
     );
+    (e, flown, v_max, out)
+}
+
+#[test]
+fn a_speed_limit_lowered_in_flight_binds_on_the_replanned_slots() {
+    let (mut e, _, v_max, mut out) = speed_limit_lowered_in_slot_2();
     // The plan in force breaks the new limit: the fallback takes over at the next slot.
     assert!(
         out.iter().any(|o| matches!(o, Output::Log(_, m)
@@ -436,34 +442,8 @@ fn a_speed_limit_lowered_in_flight_binds_on_the_replanned_slots() {
 
 #[test]
 fn a_fallback_staged_for_a_slot_the_door_ticked_past_takes_over_from_the_slot_that_begins_now() {
-    let mut e = Engine::new(
-        short(),
-        EngineConfig {
-            replan_threshold_m: 10.0,
-            min_replan_interval_s: 0.0,
-        },
-    );
-    start(&mut e);
-    drive(&mut e, 1.0, Input::Tick);
-    let flown = e.current().expect("plan").clone();
-    let fastest = flown
-        .plan
-        .velocity_mps
-        .iter()
-        .map(|v| v.norm())
-        .fold(0.0, f64::max);
-    let mut lowered = e.scenario().clone();
-    lowered.v_max_mps = (fastest - 2.0).max(25.0);
-    let v_max = lowered.v_max_mps;
     // The fallback is staged for slot 3 ...
-    let out = drive(
-        &mut e,
-        1.5,
-        Input::ParameterSet {
-            name: "v_max_mps".into(),
-            scenario: Box::new(lowered),
-        },
-    );
+    let (mut e, flown, v_max, out) = speed_limit_lowered_in_slot_2();
     assert!(
         out.iter().any(|o| matches!(o, Output::Log(_, m)
             if m.contains("flying the fallback from slot 3"))),
