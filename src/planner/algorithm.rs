@@ -134,9 +134,11 @@ const FEAS_TOL: f64 = 1e-8;
 
 /// How accurately the power, trajectory and joint subproblems are solved.
 #[derive(Debug, Clone, Copy, PartialEq)]
-struct Accuracy {
-    refinement: bool,
-    residuals_at_gap: bool,
+pub struct Accuracy {
+    /// Clarabel's iterative refinement of each KKT solve ([`RunOptions::kkt_refinement`]).
+    pub refinement: bool,
+    /// Residuals of the gap tolerance, not [`FEAS_TOL`] ([`RunOptions::residuals_at_gap`]).
+    pub residuals_at_gap: bool,
 }
 
 fn conic_settings(gap: f64, acc: Accuracy) -> SolverSettings {
@@ -156,14 +158,9 @@ fn conic_settings(gap: f64, acc: Accuracy) -> SolverSettings {
 }
 
 impl Solvers {
-    /// Solvers whose conic subproblems start at gap tolerance `gap`, with or without
-    /// iterative refinement and with residuals of 1e-8 or of the gap (the schedule LP always
-    /// refines, to residuals of 1e-8).
-    pub fn new(gap: f64, refinement: bool, residuals_at_gap: bool) -> Self {
-        let accuracy = Accuracy {
-            refinement,
-            residuals_at_gap,
-        };
+    /// Solvers whose conic subproblems start at gap tolerance `gap`, as accurate as
+    /// `accuracy` says (the schedule LP always refines, to residuals of 1e-8).
+    pub fn new(gap: f64, accuracy: Accuracy) -> Self {
         Solvers {
             schedule: Solver::new(SolverSettings {
                 refinement_reltol: REFINEMENT_TOL,
@@ -384,7 +381,11 @@ pub fn run(
 ) -> Result<RunResult, PlanError> {
     let s = ctx.scenario;
     let blocks = opts.blocks;
-    let mut sol = Solvers::new(opts.gap_start, opts.kkt_refinement, opts.residuals_at_gap);
+    let accuracy = Accuracy {
+        refinement: opts.kkt_refinement,
+        residuals_at_gap: opts.residuals_at_gap,
+    };
+    let mut sol = Solvers::new(opts.gap_start, accuracy);
     let mut cur = start;
     repair(ctx, &mut cur);
     let mut see = score_obs(ctx, &cur, obs).unwrap_or(f64::NEG_INFINITY);
@@ -559,8 +560,16 @@ mod tests {
 
     #[test]
     fn residuals_at_gap_follow_the_gap_down_to_1e_8_and_the_lp_keeps_1e_8() {
-        let mut at_gap = Solvers::new(GAP_TOL_START, false, true);
-        let mut fixed = Solvers::new(GAP_TOL_START, true, false);
+        let at_gap_accuracy = Accuracy {
+            refinement: false,
+            residuals_at_gap: true,
+        };
+        let fixed_accuracy = Accuracy {
+            refinement: true,
+            residuals_at_gap: false,
+        };
+        let mut at_gap = Solvers::new(GAP_TOL_START, at_gap_accuracy);
+        let mut fixed = Solvers::new(GAP_TOL_START, fixed_accuracy);
         let joint = |sv: &Solvers| {
             let st = sv.joint.settings();
             (st.refinement, st.tol_gap_rel, st.tol_feas)
