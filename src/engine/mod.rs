@@ -1057,6 +1057,7 @@ impl Engine {
         self.complete = false;
         self.diag.mission_complete = false;
         self.last_setpoint_slot = 0;
+        self.clock_back_logged = None;
         self.final_velocity = None;
         self.diag.flown = Ledger::default();
         self.pending_trigger = None;
