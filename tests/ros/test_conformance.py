@@ -14,11 +14,13 @@ import time
 
 import pytest
 import rclpy
+from builtin_interfaces.msg import Time
 from diagnostic_msgs.msg import DiagnosticArray
 from rcl_interfaces.msg import Log, Parameter, ParameterEvent, ParameterType, ParameterValue
 from rcl_interfaces.srv import DescribeParameters, GetParameters, ListParameters, SetParameters
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from rosgraph_msgs.msg import Clock
 from std_srvs.srv import Trigger
 
 from relay_planner.msg import RelayPlan, SlotSetpoint
@@ -295,42 +297,56 @@ def test_clock_is_read_only_with_sim_time_and_has_one_type(ros):
 
 def test_a_whole_mission_with_a_walking_eavesdropper_keeps_its_promises(ros):
     """From the setpoints alone: one per slot, the average powers within the budgets over
-    many replans, the limits, and the final point. 40 slots of 1 s."""
+    many replans, the limits, and the final point. 40 slots of 1 s.
+
+    The node runs on simulated time and the test drives /clock, so the mission starts only
+    once every endpoint has matched: on wall time its first setpoints could go out before
+    the setpoint subscription had matched, and be lost to the count."""
     from geometry_msgs.msg import Pose, PoseArray
     from relay_planner.msg import SlotSetpoint
 
     node = Node_(
         horizon=40.0,
         iterations=10,
-        extra=["-r", "__ns:=/walk", "-p", "replan_threshold_m:=5.0", "-p", "replan_max_iterations:=3"],
+        extra=[
+            "-r", "__ns:=/walk",
+            "-p", "use_sim_time:=true",
+            "-p", "replan_threshold_m:=5.0",
+            "-p", "replan_max_iterations:=3",
+        ],
     )
     try:
         setpoints, plans = [], []
-        ros.create_subscription(SlotSetpoint, "/walk/relay/setpoint", setpoints.append, VOLATILE)
+        sub = ros.create_subscription(SlotSetpoint, "/walk/relay/setpoint", setpoints.append, VOLATILE)
         ros.create_subscription(RelayPlan, "/walk/relay/plan", plans.append, LATCHED)
         pub = ros.create_publisher(PoseArray, "/walk/relay/eavesdroppers", 10)
-        assert spin_until(ros, lambda: plans and pub.get_subscription_count() > 0, 60), node.text()
+        clock = ros.create_publisher(Clock, "/clock", 10)
+        matched = lambda: sub.get_publisher_count() > 0 and pub.get_subscription_count() > 0 and clock.get_subscription_count() > 0
+        assert spin_until(ros, matched, 60), node.text()
+        # Matching is seen from this side first; give the node's side a moment to match too.
+        spin_until(ros, lambda: False, 1.0)
+        assert not plans and not setpoints, "the node planned before the clock started"
+        start_s, t_s = 1000.0, 1000.0
         t0 = time.time()
-        while time.time() - t0 < 50.0 and not (setpoints and setpoints[-1].slot == 40):
-            t = time.time() - t0
+        while time.time() - t0 < 90.0 and not (setpoints and setpoints[-1].slot == 40):
+            clock.publish(Clock(clock=Time(sec=int(t_s), nanosec=int(round((t_s % 1) * 1e9)))))
             pose = Pose()
-            pose.position.x, pose.position.y = 200.0 + 5.0 * t, -200.0 + 5.0 * t
+            walked_s = t_s - start_s
+            pose.position.x, pose.position.y = 200.0 + 5.0 * walked_s, -200.0 + 5.0 * walked_s
             pub.publish(PoseArray(poses=[pose]))
             spin_until(ros, lambda: False, 0.25)
+            # The clock holds until the start-up plan is out, then runs at the wall's pace.
+            if plans:
+                t_s += 0.25
         slots = [s.slot for s in setpoints]
-        first = slots[0]
-        assert slots == list(range(first, 41)), slots
-        assert first <= 2, "the subscription matched late"
+        assert slots == list(range(1, 41)), slots
         assert len({s.plan_id for s in setpoints}) >= 3, "replanned while flying"
-        flown = [s for s in setpoints]
         n = 40
-        # Slots before the first received (at most one) flew the start-up plan.
-        early = [s for s in newest_first(plans)[-1].slots if s.slot < first]
-        source = (sum(s.source_power_w for s in flown) + sum(s.source_power_w for s in early)) / n
-        relay = (sum(s.relay_power_w for s in flown) + sum(s.relay_power_w for s in early)) / n
+        source = sum(s.source_power_w for s in setpoints) / n
+        relay = sum(s.relay_power_w for s in setpoints) / n
         assert source <= 0.01 * (1 + 1e-6), f"source averaged {source * 1e3:.3f} mW"
         assert relay <= 0.01 * (1 + 1e-6), f"relay averaged {relay * 1e3:.3f} mW"
-        for s in flown:
+        for s in setpoints:
             assert math.hypot(s.velocity.x, s.velocity.y) <= 40.0 * (1 + 1e-6)
             assert math.hypot(s.acceleration.x, s.acceleration.y) <= 5.0 * (1 + 1e-6)
         last = setpoints[-1]
@@ -341,10 +357,6 @@ def test_a_whole_mission_with_a_walking_eavesdropper_keeps_its_promises(ros):
         print(f"\nflown: {len(set(s.plan_id for s in setpoints))} plans, source {source * 1e3:.3f} mW, relay {relay * 1e3:.3f} mW")
     finally:
         node.stop()
-
-
-def newest_first(plans):
-    return sorted(plans, key=lambda p: -p.plan_id)
 
 
 def test_endpoints_announce_their_type_hashes(ros, jazzy_type_hash):
