@@ -443,7 +443,9 @@ def test_anytime_a_plan_within_a_slot_of_start_up_then_better_legs(ros):
         spin_until(ros, lambda: False, 1.5)
         late = []
         ros.create_subscription(RelayPlan, "/any/relay/plan", late.append, LATCHED)
-        assert spin_until(ros, lambda: late, 1.0), node.text()
+        # How soon it arrives is discovery's matching time, not the node's: the plan's own
+        # times below say it was out within the first slot.
+        assert spin_until(ros, lambda: late, 10.0), node.text()
         first = late[0]
         assert first.trigger == "startup" and first.first_slot == 1, first.trigger
         assert first.solve_time_s < 1.0
