@@ -350,18 +350,19 @@ fn a_converged_coarse_climb_is_restarted_from_its_trajectory_and_the_better_fini
         .filter(|p| p.run.starts_with("restart of "))
         .map(|p| p.run.as_str())
         .collect();
-    // One per chain (two without `multi_start`), on the coarse grid, capped at 8 outer
-    // iterations.
+    // One per chain (two without `multi_start`), on the coarse grid, capped at
+    // RESTART_ITERATIONS outer iterations.
+    let cap = relay_planner::planner::RESTART_ITERATIONS;
     assert_eq!(restarts.len(), 2, "{restarts:?}");
     let mut climbed_past = 0;
     let mut betters = Vec::new();
     for run in &restarts {
         let points: Vec<_> = history.iter().filter(|p| p.run == *run).collect();
         assert!(points.iter().all(|p| p.slots < s.slots()), "{run}");
-        assert!(points.iter().all(|p| p.iteration <= 8), "{run}");
+        assert!(points.iter().all(|p| p.iteration <= cap), "{run}");
         // Both restarts still climb at their cap here (16.41 and 16.20 kbit/J after 8): the cap
         // is what ends them.
-        assert_eq!(points.iter().map(|p| p.iteration).max(), Some(8), "{run}");
+        assert_eq!(points.iter().map(|p| p.iteration).max(), Some(cap), "{run}");
         let climb = run.trim_start_matches("restart of ");
         // From the climb's trajectory with even powers, not from the climb's start (the
         // double circle) nor from its end.

@@ -425,12 +425,13 @@ struct Coarse<'a> {
     restart_iterations: u32,
 }
 
-/// Outer iterations of a coarse restart, at most (see [`climb`]). It gains most in its first
+/// Outer iterations of a coarse restart, at most: a converged coarse climb is run again
+/// once from its trajectory with even powers, and the better kept. It gains most in its first
 /// few (T = 300 s: 16.48 kbit/J after 8, 16.51 after 15), and the mission's grid finishes the
 /// job: with 8 instead of 15 the paper's scenario planned within 0.15 %, 10-27 % faster at
 /// T = 100 and 300 s (`docs/DESIGN.md`, multilevel start). The anytime coarse leg's restart
 /// takes the same cap.
-const RESTART_ITERATIONS: u32 = 8;
+pub const RESTART_ITERATIONS: u32 = 8;
 
 /// One coarse model's climb of a multilevel plan: every start on the coarse grid with
 /// `model`, the best restarted once (if it converged) and the better of the two returned.
