@@ -73,6 +73,16 @@ fn setpoints(out: &[Output]) -> Vec<&relay_planner::engine::Setpoint> {
         .collect()
 }
 
+/// The log lines among `out`, at any level.
+fn log_lines(out: &[Output]) -> Vec<String> {
+    out.iter()
+        .filter_map(|o| match o {
+            Output::Log(_, m) => Some(m.clone()),
+            _ => None,
+        })
+        .collect()
+}
+
 #[test]
 fn startup_plan_then_one_setpoint_per_slot() {
     let mut e = Engine::new(short(), EngineConfig::default());
@@ -655,12 +665,7 @@ fn a_plan_whose_slot_began_without_a_tick_is_not_a_late_plan() {
             },
         );
         out.extend(e.handle(3.5, Input::Tick));
-        out.into_iter()
-            .filter_map(|o| match o {
-                Output::Log(_, m) => Some(m),
-                _ => None,
-            })
-            .collect()
+        log_lines(&out)
     };
     let in_time = logs(1.4);
     assert!(
@@ -724,17 +729,9 @@ fn a_clock_gone_back_holds_the_setpoints_until_the_next_slot_and_says_why() {
         drive(&mut e, now, Input::Tick);
     }
     assert_eq!(e.flown().slots, 4);
-    let logs = |out: &[Output]| -> Vec<String> {
-        out.iter()
-            .filter_map(|o| match o {
-                Output::Log(_, m) => Some(m.clone()),
-                _ => None,
-            })
-            .collect()
-    };
     let out = drive(&mut e, 1.5, Input::Tick);
     assert_eq!(
-        logs(&out),
+        log_lines(&out),
         vec![
             "the clock went back 1.500 s, from 3.000 s to 1.500 s (slot 2), after slot 4's \
              setpoint was sent: slot 5's setpoint goes when it begins, at 4.000 s"
@@ -744,7 +741,7 @@ fn a_clock_gone_back_holds_the_setpoints_until_the_next_slot_and_says_why() {
     assert!(setpoints(&out).is_empty(), "{out:?}");
     // Forward again before slot 5, and back again within the same hold (a looped bag, two
     // clocks taking turns): nothing more to send or say.
-    let quiet = |out: &[Output]| setpoints(out).is_empty() && logs(out).is_empty();
+    let quiet = |out: &[Output]| setpoints(out).is_empty() && log_lines(out).is_empty();
     for now in [2.5, 3.5, 1.5, 3.5] {
         let out = drive(&mut e, now, Input::Tick);
         assert!(quiet(&out), "{out:?}");
@@ -752,7 +749,7 @@ fn a_clock_gone_back_holds_the_setpoints_until_the_next_slot_and_says_why() {
     let out = drive(&mut e, 4.0, Input::Tick);
     let sent: Vec<u32> = setpoints(&out).iter().map(|sp| sp.slot).collect();
     assert_eq!(sent, vec![5]);
-    assert!(logs(&out).is_empty(), "{out:?}");
+    assert!(log_lines(&out).is_empty(), "{out:?}");
     // Back within the slot in progress costs nothing: its setpoint is out either way.
     for now in [4.6, 4.2] {
         let out = drive(&mut e, now, Input::Tick);
@@ -761,8 +758,11 @@ fn a_clock_gone_back_holds_the_setpoints_until_the_next_slot_and_says_why() {
     assert_eq!(e.flown().slots, 5);
     // A hold after that one is told again.
     let out = drive(&mut e, 1.5, Input::Tick);
-    assert_eq!(logs(&out).len(), 1, "{out:?}");
-    assert!(logs(&out)[0].contains("slot 6's setpoint goes"), "{out:?}");
+    assert_eq!(log_lines(&out).len(), 1, "{out:?}");
+    assert!(
+        log_lines(&out)[0].contains("slot 6's setpoint goes"),
+        "{out:?}"
+    );
 }
 
 /// The slot boundaries a scripted clock ticks at (`bench --anytime`, the replay) are where
