@@ -14,7 +14,6 @@ import time
 
 import pytest
 import rclpy
-from builtin_interfaces.msg import Time
 from diagnostic_msgs.msg import DiagnosticArray
 from rcl_interfaces.msg import Log, Parameter, ParameterEvent, ParameterType, ParameterValue
 from rcl_interfaces.srv import DescribeParameters, GetParameters, ListParameters, SetParameters
@@ -24,7 +23,7 @@ from rosgraph_msgs.msg import Clock
 from std_srvs.srv import Trigger
 
 from relay_planner.msg import RelayPlan, SlotSetpoint
-from test_node import LATCHED, Node_, call, spin_until
+from test_node import LATCHED, Node_, call, clock_msg, send_until, spin_until
 
 VOLATILE = QoSProfile(depth=10, durability=DurabilityPolicy.VOLATILE, reliability=ReliabilityPolicy.RELIABLE)
 ROSOUT = QoSProfile(depth=1000, durability=DurabilityPolicy.TRANSIENT_LOCAL, reliability=ReliabilityPolicy.RELIABLE)
@@ -256,13 +255,8 @@ def test_diagnostics_every_second_with_what_was_rejected(ros):
         assert spin_until(ros, lambda: pub.get_subscription_count() > 0, 10)
         n = len(diags)
         rejected = lambda: any(value(s, "inputs_rejected") != "0" for _, s in diags[n:])
-        # Best effort: the node's reader may match a moment after the publisher sees it, so
-        # the input is sent again until one arrives; the latency counts from the last send.
-        sent = []
-        while not rejected() and len(sent) < 15:
-            sent.append(time.time())
-            pub.publish(bad)
-            spin_until(ros, rejected, 0.3)
+        # Sent again until one arrives; the latency counts from the last send.
+        sent = send_until(ros, lambda: pub.publish(bad), rejected, 0.3, 15)
         assert rejected(), "no rejection on /diagnostics"
         t_seen, status = next((t, s) for t, s in diags[n:] if value(s, "inputs_rejected") != "0")
         t_sent = max(t for t in sent if t <= t_seen)
@@ -329,7 +323,7 @@ def test_a_whole_mission_with_a_walking_eavesdropper_keeps_its_promises(ros):
         start_s, t_s = 1000.0, 1000.0
         t0 = time.time()
         while time.time() - t0 < 90.0 and not (setpoints and setpoints[-1].slot == 40):
-            clock.publish(Clock(clock=Time(sec=int(t_s), nanosec=int(round((t_s % 1) * 1e9)))))
+            clock.publish(clock_msg(t_s))
             pose = Pose()
             walked_s = t_s - start_s
             pose.position.x, pose.position.y = 200.0 + 5.0 * walked_s, -200.0 + 5.0 * walked_s

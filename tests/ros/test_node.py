@@ -106,6 +106,24 @@ def call(node, srv_type, name, request, timeout=20.0):
         node.destroy_client(client)
 
 
+def send_until(node, publish, answered, every_s, times):
+    """Calls `publish` every `every_s` until `answered()` or `times` sends, and returns the
+    send times. The node's reader may match a moment after this side's publisher sees it,
+    so a single send can be lost."""
+    sent = []
+    while not answered() and len(sent) < times:
+        sent.append(time.time())
+        publish()
+        spin_until(node, answered, every_s)
+    return sent
+
+
+def clock_msg(t_s):
+    """A rosgraph_msgs/Clock at `t_s` seconds."""
+    ns = round(t_s * 1e9)
+    return Clock(clock=Time(sec=ns // 10**9, nanosec=ns % 10**9))
+
+
 def newest(plans):
     return max(plans, key=lambda p: p.plan_id)
 
@@ -236,15 +254,9 @@ def test_moved_eavesdropper_replans_from_the_current_slot(ros, planner):
     assert spin_until(ros, lambda: pub.get_subscription_count() > 0, 10), node.text()
     # The first plan answering the move (a start-up leg may land first).
     answer = lambda: [p for p in plans if p.plan_id > before and p.trigger.startswith("eavesdroppers moved")]
-    # The node's reader may match a moment after this publisher sees it, so the same move is
-    # sent again until a plan answers it (the same position is no further move); the latency
+    # Sent again until a plan answers it (the same position is no further move); the latency
     # counts from the last send.
-    sent = []
-    while not answer() and (not sent or time.time() - sent[0] < 30):
-        if not sent or time.time() - sent[-1] > 5.0:
-            sent.append(time.time())
-            pub.publish(msg)
-        spin_until(ros, answer, 0.1)
+    sent = send_until(ros, lambda: pub.publish(msg), answer, 5.0, 6)
     assert answer(), node.text()
     latency = time.time() - sent[-1]
     plan = answer()[0]
@@ -305,7 +317,7 @@ def test_sim_time_follows_the_clock(ros):
         def tick(dt):
             nonlocal t_sim
             t_sim += dt
-            clock.publish(Clock(clock=Time(sec=int(t_sim), nanosec=int((t_sim % 1) * 1e9))))
+            clock.publish(clock_msg(t_sim))
 
         t0 = time.time()
         while not plans and time.time() - t0 < 60:
