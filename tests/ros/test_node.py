@@ -154,9 +154,13 @@ def check_plan(msg, v_max=40.0, a_max=5.0, budget_w=0.01, final=(600.0, -200.0),
             out.append(f"lambda at slot {sp.slot}")
         if sp.source_power_w < 0 or sp.relay_power_w < 0:
             out.append(f"negative power at slot {sp.slot}")
-    n = len(s)
-    for what, p in (("source", [x.source_power_w for x in s]), ("relay", [x.relay_power_w for x in s])):
-        if sum(p) / n > budget_w * (1 + 1e-6):
+    # The budgets are the whole mission's: a replan's slots spend what the flown ones left.
+    n, flown = len(s), msg.flown_slots
+    for what, p, flown_w in (
+        ("source", [x.source_power_w for x in s], msg.flown_mean_source_power_w),
+        ("relay", [x.relay_power_w for x in s], msg.flown_mean_relay_power_w),
+    ):
+        if (sum(p) + flown_w * flown) / (n + flown) > budget_w * (1 + 1e-6):
             out.append(f"{what} budget")
     if math.hypot(s[-1].position.x - final[0], s[-1].position.y - final[1]) > 1e-3:
         out.append("final point")
