@@ -758,11 +758,9 @@ fn a_clock_gone_back_holds_the_setpoints_until_the_next_slot_and_says_why() {
     assert_eq!(e.flown().slots, 5);
     // A hold after that one is told again.
     let out = drive(&mut e, 1.5, Input::Tick);
-    assert_eq!(log_lines(&out).len(), 1, "{out:?}");
-    assert!(
-        log_lines(&out)[0].contains("slot 6's setpoint goes"),
-        "{out:?}"
-    );
+    let lines = log_lines(&out);
+    assert_eq!(lines.len(), 1, "{out:?}");
+    assert!(lines[0].contains("slot 6's setpoint goes"), "{out:?}");
 }
 
 /// The slot boundaries a scripted clock ticks at (`bench --anytime`, the replay) are where
