@@ -304,16 +304,18 @@ fn every_climb_is_finished_on_the_mission_grid_and_the_best_ranked_kept() {
             })
             .map(|(r, _)| r.clone())
     };
-    // `multi_start`'s three climbs (the fine-energy one, which scores energy exactly on the
-    // coarse grid, among them) are each finished and ranked on the mission's grid.
+    // `multi_start`'s four climbs (the two-point and the fine-energy ones, which score energy
+    // nearly and exactly on the coarse grid, among them) are each finished and ranked on the
+    // mission's grid.
     let mut s = short();
     s.multi_start = true;
     let m = Mission::from_scenario(&s);
     let profile = Profile::new();
     let out = plan_mission_observed(&s, &m, Design::Proposed, None, &profile).expect("plans");
     let ranked = ranks(&profile, s.slots());
-    assert_eq!(ranked.len(), 3, "{ranked:?}");
+    assert_eq!(ranked.len(), 4, "{ranked:?}");
     assert!(ranked.keys().any(|r| r.contains("fine energy")));
+    assert!(ranked.keys().any(|r| r.contains("two-point energy")));
     assert_eq!(best(&ranked), Some(out.start.clone()), "{ranked:?}");
     // The quick plan's finish is only the transfer: both climbs are carried over and
     // ranked there.

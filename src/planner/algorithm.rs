@@ -210,7 +210,7 @@ pub fn score(ctx: &Context, it: &Iterate) -> Option<f64> {
     if !validate_with(ctx.scenario, &plan, final_v).is_empty() {
         return None;
     }
-    let see = if ctx.propulsion_samples > 1 {
+    let see = if !ctx.propulsion.is_first_velocity() {
         // A stall between the coarse boundaries (infinite power) is no valid plan.
         let energy = super::multilevel::held_energy_j(ctx, it);
         if !(energy.is_finite() && energy > 0.0) {

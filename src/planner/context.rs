@@ -21,10 +21,61 @@ pub struct Context<'a> {
     pub bits_per_rate: f64,
     /// Initial relay buffer in rate units (bit/s/Hz slots).
     pub buffer0: f64,
-    /// Propulsion samples per slot: on a coarse grid (the multilevel start) the fine slots of
-    /// a coarse slot, whose velocities the held acceleration gives; 1 otherwise. The
-    /// propulsion energy of the trajectory steps and of the score is summed over them.
-    pub propulsion_samples: usize,
+    /// Where in each slot the trajectory steps and the score charge the propulsion power.
+    pub propulsion: Propulsion,
+}
+
+/// The instants of a slot at which its propulsion power is charged, at the velocity
+/// v[j] + a[j] t the held acceleration gives there, with equal weights. On the mission's grid
+/// the slot's first velocity (eq. UAV_propulsion); on a coarse grid (the multilevel start) a
+/// turn dips in speed between the slot boundaries, and a rule with later instants charges it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Propulsion {
+    /// Sample instants as fractions of the slot, in [0, 1).
+    offsets: Vec<f64>,
+}
+
+impl Propulsion {
+    /// The slot's first velocity alone (eq. UAV_propulsion).
+    pub fn first_velocity() -> Self {
+        Propulsion { offsets: vec![0.0] }
+    }
+
+    /// The first velocities of the `f` fine slots of a coarse slot: exactly the energy of the
+    /// plan the coarse plan becomes on the mission's grid (*fine energy*).
+    pub fn fine_slots(f: usize) -> Self {
+        let f = f.max(1);
+        Propulsion {
+            offsets: (0..f).map(|k| k as f64 / f as f64).collect(),
+        }
+    }
+
+    /// The two-point Gauss rule over the `f` fine slots of a coarse slot: their energy sum
+    /// read as the integral over fine-slot indices in [-1/2, f - 1/2], sampled at
+    /// c -/+ f / (2 sqrt 3) with c = (f - 1) / 2 (exact for cubics in the index), at two
+    /// samples' cost where [`Propulsion::fine_slots`] takes f. Two fine slots or fewer are
+    /// summed exactly, as cheaply.
+    pub fn gauss_two_point(f: usize) -> Self {
+        if f <= 2 {
+            return Propulsion::fine_slots(f);
+        }
+        let f = f as f64;
+        let c = (f - 1.0) / 2.0;
+        let h = f / (2.0 * 3f64.sqrt());
+        Propulsion {
+            offsets: vec![(c - h) / f, (c + h) / f],
+        }
+    }
+
+    /// The sample instants, fractions of the slot.
+    pub fn offsets(&self) -> &[f64] {
+        &self.offsets
+    }
+
+    /// Whether this is the slot's first velocity alone, as the model charges it.
+    pub fn is_first_velocity(&self) -> bool {
+        self.offsets == [0.0]
+    }
 }
 
 impl<'a> Context<'a> {
@@ -44,13 +95,13 @@ impl<'a> Context<'a> {
             units,
             mission,
             scenario,
-            propulsion_samples: 1,
+            propulsion: Propulsion::first_velocity(),
         }
     }
 
-    /// This context with `samples` propulsion samples per slot.
-    pub fn with_propulsion_samples(mut self, samples: usize) -> Self {
-        self.propulsion_samples = samples.max(1);
+    /// This context with its propulsion charged by `rule`.
+    pub fn with_propulsion(mut self, rule: Propulsion) -> Self {
+        self.propulsion = rule;
         self
     }
 

@@ -301,21 +301,62 @@ fn fine_options(base: &algorithm::RunOptions) -> algorithm::RunOptions {
 /// step leads to (`docs/DESIGN.md`, multilevel start).
 const PAPER_FIRST_ITERATIONS: u32 = 40;
 
-/// The coarse models a multilevel plan explores, each on its own thread, with propulsion at
-/// each coarse slot's first velocity (it misjudges the speed dips of turns, yet often finds
-/// the better basin): one climbs with the joint step from the start, one with the paper's
-/// step first (powers held while the trajectory moves, which often leads to another basin),
-/// then the joint step. With `multi_start`, a third sums propulsion over the fine slots
-/// (exact energy, lossless transfer).
-const COARSE_MODELS: [(&str, bool, Step5); 3] = [
-    ("coarse energy", false, Step5::Joint),
+/// The coarse models a multilevel plan explores, each climbing on its own thread while a
+/// core is free, finished on the mission's grid and ranked there (module `ranking`). The
+/// default's two pay propulsion at each coarse slot's first velocity, which misjudges the
+/// speed dips of turns yet often finds the better basin: one climbs with the joint step from
+/// the start, one with the paper's step first (powers held while the trajectory moves, which
+/// often leads to another basin), then the joint step. With `multi_start`, the option that
+/// trades time for quality, two more: the paper's step first with propulsion by the two-point
+/// rule over each coarse slot's fine slots (it charges the dips nearly as the mission's grid
+/// does, and leads to basins of wider turns), and the joint step with propulsion summed over
+/// the fine slots (exact energy, lossless transfer; its coarse iterations cost about twice
+/// the others'). `docs/DESIGN.md`, multilevel start.
+const COARSE_MODELS: [(&str, CoarseEnergy, Step5); 4] = [
+    ("coarse energy", CoarseEnergy::FirstVelocity, Step5::Joint),
     (
         "coarse energy, paper step first",
-        false,
+        CoarseEnergy::FirstVelocity,
         Step5::PaperThenJoint(PAPER_FIRST_ITERATIONS),
     ),
-    ("fine energy", true, Step5::Joint),
+    (
+        "two-point energy, paper step first",
+        CoarseEnergy::GaussTwoPoint,
+        Step5::PaperThenJoint(PAPER_FIRST_ITERATIONS),
+    ),
+    ("fine energy", CoarseEnergy::FineSlots, Step5::Joint),
 ];
+
+/// How many of [`COARSE_MODELS`] a multilevel plan explores.
+fn coarse_models(multi_start: bool) -> usize {
+    if multi_start {
+        COARSE_MODELS.len()
+    } else {
+        2
+    }
+}
+
+/// How a coarse model charges propulsion ([`context::Propulsion`]).
+#[derive(Debug, Clone, Copy)]
+enum CoarseEnergy {
+    /// At each coarse slot's first velocity.
+    FirstVelocity,
+    /// By the two-point Gauss rule over its fine slots.
+    GaussTwoPoint,
+    /// Summed over its fine slots: exact.
+    FineSlots,
+}
+
+impl CoarseEnergy {
+    /// The rule on a coarse grid of `f` fine slots per slot.
+    fn rule(self, f: usize) -> context::Propulsion {
+        match self {
+            CoarseEnergy::FirstVelocity => context::Propulsion::first_velocity(),
+            CoarseEnergy::GaussTwoPoint => context::Propulsion::gauss_two_point(f),
+            CoarseEnergy::FineSlots => context::Propulsion::fine_slots(f),
+        }
+    }
+}
 
 /// The multilevel start (module `multilevel`): for each coarse model, every start runs on the
 /// grid with `f` fine slots per slot; each model's best is carried to the mission's grid and
@@ -340,9 +381,7 @@ fn multilevel_plan(
         momentum_across_schedules: base.step == Step5::Joint,
         ..fine_options(base)
     };
-    // The fine-energy model's coarse iterations cost about twice the others': only with
-    // `multi_start`, the option that trades time for quality.
-    let n_models = if ctx.scenario.multi_start { 3 } else { 2 };
+    let n_models = coarse_models(ctx.scenario.multi_start);
     multilevel_runs(
         ctx,
         f,
@@ -444,12 +483,12 @@ pub const RESTART_ITERATIONS: u32 = 8;
 /// 15.40 to 15.94 finished).
 fn climb(
     coarse: &Coarse,
-    (model, sampled, step): (&str, bool, Step5),
+    (model, energy, step): (&str, CoarseEnergy, Step5),
     obs: &dyn Observer,
 ) -> Result<Finished, PlanError> {
     let f = coarse.factor;
-    let cctx = Context::new(coarse.scenario, coarse.mission.clone())
-        .with_propulsion_samples(if sampled { f } else { 1 });
+    let cctx =
+        Context::new(coarse.scenario, coarse.mission.clone()).with_propulsion(energy.rule(f));
     let starts = starts_with_step(&cctx, coarse.design, coarse.start_set, step, obs)?;
     let level = format!("{} s slots, {model}", coarse.scenario.slot_s);
     let climbed = run_starts(&cctx, starts, coarse.options, &level, obs)?;
@@ -645,7 +684,7 @@ pub fn plan_mission_capped(
                 max_iterations: fine_iterations.min(s.max_iterations),
                 ..fine_options(&base)
             };
-            let n_models = if s.multi_start { 3 } else { 2 };
+            let n_models = coarse_models(s.multi_start);
             // A capped climb (the quick plan's) is carried over as it is, even one that
             // converged under its cap, so the leg stays within its slot; the coarse leg's
             // whole climb restarts.

@@ -129,17 +129,20 @@ pub fn restrict(
     })
 }
 
-/// Propulsion energy of a coarse trajectory flown with its accelerations held, summed over
-/// the `propulsion_samples` fine slots of each coarse slot, J: exactly the energy of the plan
-/// [`refine`] makes of it.
+/// Propulsion energy of a coarse trajectory flown with its accelerations held, charged by the
+/// context's propulsion rule, J: with [`Propulsion::fine_slots`] exactly the energy of the
+/// plan [`refine`] makes of it.
+///
+/// [`Propulsion::fine_slots`]: super::context::Propulsion::fine_slots
 pub fn held_energy_j(ctx: &Context, it: &Iterate) -> f64 {
-    let f = ctx.propulsion_samples;
-    let dt = ctx.scenario.slot_s / f as f64;
+    let dt = ctx.scenario.slot_s;
+    let offsets = ctx.propulsion.offsets();
+    let weight = dt / offsets.len() as f64;
     let mut e = 0.0;
     for (v, a) in it.traj.v.iter().zip(&it.traj.a) {
-        for k in 0..f {
-            let vk = v + a * (k as f64 * dt);
-            e += propulsion_power_w(ctx.scenario, &vk, a) * dt;
+        for &offset in offsets {
+            let vk = v + a * (offset * dt);
+            e += propulsion_power_w(ctx.scenario, &vk, a) * weight;
         }
     }
     e
@@ -300,5 +303,85 @@ mod tests {
         );
         s.horizon_s = 100.0;
         assert_eq!(factor(&s, &Mission::from_scenario(&s)), Some(5));
+    }
+
+    #[test]
+    fn the_two_point_rule_charges_a_turn_nearly_as_the_mission_grid_does() {
+        use super::super::context::Propulsion;
+        use crate::model::evaluate;
+        // A coarse trajectory turning hard at the limit of its acceleration: the speed dips
+        // inside each coarse slot, which the first velocity does not see.
+        let s = Scenario::paper();
+        let mission = Mission::from_scenario(&s);
+        let f = factor(&s, &mission).expect("300 slots divide");
+        let (cs, cm) = coarsen(&s, &mission, f);
+        let nc = cm.slots;
+        let dt = cs.slot_s;
+        let (mut q, mut v, mut a) = (vec![s.start_xy_m], vec![Vector2::new(15.0, 0.0)], vec![]);
+        for c in 0..nc {
+            // Against the velocity, turned a little: the speed falls, then rises again.
+            let ac = Vector2::new(-v[c].y, v[c].x).normalize() * 3.0 - v[c].normalize() * 1.5;
+            q.push(q[c] + v[c] * dt + ac * (0.5 * dt * dt));
+            v.push(v[c] + ac * dt);
+            a.push(ac);
+        }
+        let coarse = Iterate {
+            traj: Trajectory { q, v, a },
+            ps_w: vec![1e-3; nc],
+            pr_w: vec![1e-3; nc],
+            lambda: vec![0.5; nc],
+        };
+        let fine_ctx = Context::new(&s, mission.clone());
+        let flown = evaluate(&s, &refine(&fine_ctx, &coarse, f).to_plan(&fine_ctx)).energy_j;
+        let energy = |rule: Propulsion| {
+            held_energy_j(
+                &Context::new(&cs, cm.clone()).with_propulsion(rule),
+                &coarse,
+            )
+        };
+        let exact = energy(Propulsion::fine_slots(f));
+        let two_point = energy(Propulsion::gauss_two_point(f));
+        let first = energy(Propulsion::first_velocity());
+        assert!((exact - flown).abs() < 1e-6 * flown, "{exact} {flown}");
+        let err = |e: f64| (e - flown).abs() / flown;
+        assert!(
+            err(first) > 0.01,
+            "the first velocity misses the dips: {first} {flown}"
+        );
+        assert!(
+            err(two_point) < 0.2 * err(first),
+            "two points {two_point}, first velocity {first}, flown {flown}"
+        );
+    }
+
+    #[test]
+    fn the_two_point_rule_integrates_cubics_over_the_fine_slots_exactly() {
+        use super::super::context::Propulsion;
+        // The fine slots' indices k = 0..f-1 read as the interval [-1/2, f - 1/2], in
+        // fractions of the coarse slot: a length of 1 from -1/(2f).
+        let p = |t: f64| 4.0 * t.powi(3) - 2.0 * t * t + 0.5 * t + 1.0;
+        let antiderivative = |t: f64| t.powi(4) - 2.0 / 3.0 * t.powi(3) + 0.25 * t * t + t;
+        for f in [3, 4, 5] {
+            let rule = Propulsion::gauss_two_point(f);
+            let offsets = rule.offsets();
+            assert_eq!(offsets.len(), 2);
+            let mean = offsets.iter().map(|&t| p(t)).sum::<f64>() / 2.0;
+            let lo = -0.5 / f as f64;
+            let integral = antiderivative(lo + 1.0) - antiderivative(lo);
+            assert!(
+                (mean - integral).abs() < 1e-12,
+                "f = {f}: {mean} {integral}"
+            );
+            assert!(
+                offsets.iter().all(|&t| (0.0..1.0).contains(&t)),
+                "{offsets:?}"
+            );
+        }
+        assert_eq!(Propulsion::first_velocity().offsets(), &[0.0]);
+        assert!(Propulsion::first_velocity().is_first_velocity());
+        assert_eq!(Propulsion::fine_slots(4).offsets(), &[0.0, 0.25, 0.5, 0.75]);
+        // Two fine slots are summed exactly at the same cost.
+        assert_eq!(Propulsion::gauss_two_point(2), Propulsion::fine_slots(2));
+        assert!(!Propulsion::gauss_two_point(5).is_first_velocity());
     }
 }

@@ -127,10 +127,10 @@ pub fn step(
 }
 
 /// Adds the propulsion denominator of (P1.3.2) times `-mu` to `reward`: intervals j = 0..N-1
-/// with v[j], a[j] (eq. UAV_propulsion), with tau <= ||v|| through eq. v_lb. On a coarse grid
-/// the power is averaged over the fine slots of each interval, at the velocities
-/// v[j] + a[j] k dt_fine the held acceleration gives them: a turn dips in speed between the
-/// coarse slot boundaries, and c2 / |v| charges for it.
+/// with v[j], a[j] (eq. UAV_propulsion), with tau <= ||v|| through eq. v_lb. The power is
+/// averaged over the context's propulsion samples, at the velocities v[j] + a[j] t the held
+/// acceleration gives them: on a coarse grid a turn dips in speed between the slot
+/// boundaries, and c2 / |v| charges for it.
 pub(super) fn add_propulsion(
     m: &mut Model,
     ctx: &Context,
@@ -143,19 +143,19 @@ pub(super) fn add_propulsion(
     let s = ctx.scenario;
     let u = ctx.units;
     let n = ctx.n();
-    let samples = ctx.propulsion_samples;
-    let weight = 1.0 / (n * samples) as f64;
+    let offsets = ctx.propulsion.offsets();
+    let weight = 1.0 / (n * offsets.len()) as f64;
     let k1 = s.c1 * u.velocity_mps.powi(3) / u.power_w;
     let k2 = s.c2 / u.velocity_mps / u.power_w;
     let k3 = s.c2 * u.accel_mps2.powi(2) / (s.gravity_mps2.powi(2) * u.velocity_mps) / u.power_w;
-    // Velocity units gained per acceleration unit over one sample.
-    let dv = s.slot_s / samples as f64 * u.accel_mps2 / u.velocity_mps;
+    // Velocity units gained per acceleration unit over one slot.
+    let dv = s.slot_s * u.accel_mps2 / u.velocity_mps;
     for jv in 0..n {
-        for k in 0..samples {
-            let t = k as f64 * dv;
+        for &offset in offsets {
+            let t = offset * dv;
             let vm = cur.traj.v[jv] / u.velocity_mps + cur.traj.a[jv] / u.accel_mps2 * t;
-            // The first sample is v[j] itself (no zero coefficients in the pattern).
-            let (vx, vy) = if k == 0 {
+            // A sample at the slot's start is v[j] itself (no zero coefficients in the pattern).
+            let (vx, vy) = if offset == 0.0 {
                 (Affine::from(kin.vx[jv]), Affine::from(kin.vy[jv]))
             } else {
                 (
