@@ -309,7 +309,8 @@ const PAPER_FIRST_ITERATIONS: u32 = 40;
 /// often leads to another basin), then the joint step. With `multi_start`, the option that
 /// trades time for quality, two more: the paper's step first with propulsion by the two-point
 /// rule over each coarse slot's fine slots (it charges the dips nearly as the mission's grid
-/// does, and leads to basins of wider turns), and the joint step with propulsion summed over
+/// does: as a third climb of the default it put every random scenario at or above 0.995 of
+/// plain Algorithm 1, at 1.5-2.2 times the time), and the joint step with propulsion summed over
 /// the fine slots (exact energy, lossless transfer; its coarse iterations cost about twice
 /// the others'). `docs/DESIGN.md`, multilevel start.
 const COARSE_MODELS: [(&str, CoarseEnergy, Step5); 4] = [
