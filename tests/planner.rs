@@ -235,7 +235,7 @@ fn one_thread_gives_the_same_plan_as_two() {
 fn a_coarse_run_climbs_with_the_papers_step_first_then_the_joint_step() {
     use relay_planner::planner::{plan_mission_observed, Mission};
     use relay_planner::profile::Profile;
-    // T = 300 s: that run's climb goes on past its paper steps (shorter ones can converge
+    // T = 300 s: those runs' climbs go on past their paper steps (shorter ones can converge
     // within them).
     let s = Scenario::paper();
     let profile = Profile::new();
@@ -248,21 +248,23 @@ fn a_coarse_run_climbs_with_the_papers_step_first_then_the_joint_step() {
     )
     .expect("plans");
     let history = profile.history();
-    let paper_first: Vec<_> = history
-        .iter()
-        .filter(|p| {
-            p.run.contains("paper step first")
-                && !p.run.starts_with("restart of ")
-                && p.slots < s.slots()
-        })
-        .collect();
-    let iterations = paper_first
-        .iter()
-        .map(|p| p.iteration)
-        .max()
-        .unwrap_or_else(|| panic!("no paper-step-first run in {history:?}"));
-    // The default's only trajectory (P1.3.2) solves are that run's first forty iterations;
-    // the rest of its iterations are joint steps.
+    // Each paper-step-first climb's outer iterations (one per coarse energy).
+    let mut paper_first = std::collections::BTreeMap::<&str, u32>::new();
+    for p in history.iter().filter(|p| {
+        p.run.contains("paper step first")
+            && !p.run.starts_with("restart of ")
+            && p.slots < s.slots()
+    }) {
+        let n = paper_first.entry(p.run.as_str()).or_default();
+        *n = (*n).max(p.iteration);
+    }
+    assert_eq!(paper_first.len(), 2, "{paper_first:?}");
+    assert!(
+        paper_first.keys().any(|r| r.contains("two-point energy")),
+        "{paper_first:?}"
+    );
+    // The default's only trajectory (P1.3.2) solves are those runs' first forty iterations;
+    // the rest of their iterations are joint steps.
     let trajectory_solves = profile
         .totals()
         .iter()
@@ -270,12 +272,12 @@ fn a_coarse_run_climbs_with_the_papers_step_first_then_the_joint_step() {
         .map_or(0, |(_, t)| t.count);
     assert_eq!(
         trajectory_solves as u32,
-        iterations.min(40),
-        "{iterations} iterations"
+        paper_first.values().map(|&n| n.min(40)).sum::<u32>(),
+        "{paper_first:?}"
     );
     assert!(
-        iterations > 40,
-        "the run went on past its paper steps: {iterations}"
+        paper_first.values().all(|&n| n > 40),
+        "the runs went on past their paper steps: {paper_first:?}"
     );
 }
 
@@ -317,13 +319,13 @@ fn every_climb_is_finished_on_the_mission_grid_and_the_best_ranked_kept() {
     assert!(ranked.keys().any(|r| r.contains("fine energy")));
     assert!(ranked.keys().any(|r| r.contains("two-point energy")));
     assert_eq!(best(&ranked), Some(out.start.clone()), "{ranked:?}");
-    // The quick plan's finish is only the transfer: both climbs are carried over and
+    // The quick plan's finish is only the transfer: the three climbs are carried over and
     // ranked there.
     let s = short();
     let quick = Profile::new();
     let out = plan_mission_capped(&s, &Mission::from_scenario(&s), 3, 0, &quick).expect("plans");
     let ranked = ranks(&quick, s.slots());
-    assert_eq!(ranked.len(), 2, "{ranked:?}");
+    assert_eq!(ranked.len(), 3, "{ranked:?}");
     assert_eq!(best(&ranked), Some(out.start.clone()), "{ranked:?}");
 }
 
@@ -352,18 +354,18 @@ fn a_converged_coarse_climb_is_restarted_from_its_trajectory_and_the_better_fini
         .filter(|p| p.run.starts_with("restart of "))
         .map(|p| p.run.as_str())
         .collect();
-    // One per chain (two without `multi_start`), on the coarse grid, capped at
+    // One per chain (three without `multi_start`), on the coarse grid, capped at
     // RESTART_ITERATIONS outer iterations.
     let cap = relay_planner::planner::RESTART_ITERATIONS;
-    assert_eq!(restarts.len(), 2, "{restarts:?}");
+    assert_eq!(restarts.len(), 3, "{restarts:?}");
     let mut climbed_past = 0;
     let mut betters = Vec::new();
     for run in &restarts {
         let points: Vec<_> = history.iter().filter(|p| p.run == *run).collect();
         assert!(points.iter().all(|p| p.slots < s.slots()), "{run}");
         assert!(points.iter().all(|p| p.iteration <= cap), "{run}");
-        // Both restarts still climb at their cap here (16.41 and 16.20 kbit/J after 8): the cap
-        // is what ends them.
+        // Every restart still climbs at its cap here (16.41 and 16.20 kbit/J after 8 for the
+        // first-velocity climbs): the cap is what ends them.
         assert_eq!(points.iter().map(|p| p.iteration).max(), Some(cap), "{run}");
         let climb = run.trim_start_matches("restart of ");
         // From the climb's trajectory with even powers, not from the climb's start (the
@@ -389,11 +391,10 @@ fn a_converged_coarse_climb_is_restarted_from_its_trajectory_and_the_better_fini
         fine_rank(&history, run, s.slots()).unwrap_or_else(|| panic!("no fine run '{run}'"))
     };
     let fine: Vec<String> = betters.iter().map(|b| format!("fine, from {b}")).collect();
-    let best = if rank(&fine[1]) > rank(&fine[0]) {
-        &fine[1]
-    } else {
-        &fine[0]
-    };
+    let best = fine
+        .iter()
+        .max_by(|a, b| rank(a).total_cmp(&rank(b)))
+        .expect("three chains");
     assert_eq!(&out.start, best, "{fine:?}");
     // On the paper's scenario a restart climbs past its climb (T = 100 s: 15.54 to 16.41
     // kbit/J on the coarse grid), and the plan is finished from one.

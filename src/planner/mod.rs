@@ -303,26 +303,27 @@ const PAPER_FIRST_ITERATIONS: u32 = 40;
 
 /// The coarse models a multilevel plan explores, each climbing on its own thread while a
 /// core is free, finished on the mission's grid and ranked there (module `ranking`). The
-/// default's two pay propulsion at each coarse slot's first velocity, which misjudges the
-/// speed dips of turns yet often finds the better basin: one climbs with the joint step from
-/// the start, one with the paper's step first (powers held while the trajectory moves, which
-/// often leads to another basin), then the joint step. With `multi_start`, the option that
-/// trades time for quality, two more: the paper's step first with propulsion by the two-point
-/// rule over each coarse slot's fine slots (it charges the dips nearly as the mission's grid
-/// does: as a third climb of the default it put every random scenario at or above 0.995 of
-/// plain Algorithm 1, at 1.5-2.2 times the time), and the joint step with propulsion summed over
-/// the fine slots (exact energy, lossless transfer; its coarse iterations cost about twice
-/// the others'). `docs/DESIGN.md`, multilevel start.
+/// default's three: two pay propulsion at each coarse slot's first velocity, which misjudges
+/// the speed dips of turns yet often finds the better basin; one of them climbs with the
+/// joint step from the start, the other with the paper's step first (powers held while the
+/// trajectory moves, which often leads to another basin), then the joint step. The third
+/// climbs as the paper-step-first one does, with propulsion by the two-point rule over each
+/// coarse slot's fine slots, which charges the dips nearly as the mission's grid does and
+/// finds basins the first velocity misses (the random scenario r43: 22.47 kbit/J against
+/// 21.58). It is second in the list so that on two cores it climbs beside the first, not
+/// after both. With `multi_start`, the option that trades time for quality, a fourth sums
+/// propulsion over the fine slots (exact energy, lossless transfer; its coarse iterations
+/// cost about twice the others'). `docs/DESIGN.md`, multilevel start.
 const COARSE_MODELS: [(&str, CoarseEnergy, Step5); 4] = [
     ("coarse energy", CoarseEnergy::FirstVelocity, Step5::Joint),
     (
-        "coarse energy, paper step first",
-        CoarseEnergy::FirstVelocity,
+        "two-point energy, paper step first",
+        CoarseEnergy::GaussTwoPoint,
         Step5::PaperThenJoint(PAPER_FIRST_ITERATIONS),
     ),
     (
-        "two-point energy, paper step first",
-        CoarseEnergy::GaussTwoPoint,
+        "coarse energy, paper step first",
+        CoarseEnergy::FirstVelocity,
         Step5::PaperThenJoint(PAPER_FIRST_ITERATIONS),
     ),
     ("fine energy", CoarseEnergy::FineSlots, Step5::Joint),
@@ -333,7 +334,7 @@ fn coarse_models(multi_start: bool) -> usize {
     if multi_start {
         COARSE_MODELS.len()
     } else {
-        2
+        3
     }
 }
 
