@@ -43,7 +43,7 @@ pub use ranking::RANKED_AFTER_ITERATIONS;
 
 use crate::conic::ConicError;
 use crate::model::{evaluate, validate::validate_with, Evaluation, Plan, Scenario};
-use context::Context;
+use context::{Context, Propulsion};
 
 /// Which design to plan.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -314,20 +314,28 @@ const PAPER_FIRST_ITERATIONS: u32 = 40;
 /// after both. With `multi_start`, the option that trades time for quality, a fourth sums
 /// propulsion over the fine slots (exact energy, lossless transfer; its coarse iterations
 /// cost about twice the others'). `docs/DESIGN.md`, multilevel start.
-const COARSE_MODELS: [(&str, CoarseEnergy, Step5); 4] = [
-    ("coarse energy", CoarseEnergy::FirstVelocity, Step5::Joint),
+const COARSE_MODELS: [CoarseModel; 4] = [
+    (
+        "coarse energy",
+        |_| Propulsion::first_velocity(),
+        Step5::Joint,
+    ),
     (
         "two-point energy, paper step first",
-        CoarseEnergy::GaussTwoPoint,
+        Propulsion::gauss_two_point,
         Step5::PaperThenJoint(PAPER_FIRST_ITERATIONS),
     ),
     (
         "coarse energy, paper step first",
-        CoarseEnergy::FirstVelocity,
+        |_| Propulsion::first_velocity(),
         Step5::PaperThenJoint(PAPER_FIRST_ITERATIONS),
     ),
-    ("fine energy", CoarseEnergy::FineSlots, Step5::Joint),
+    ("fine energy", Propulsion::fine_slots, Step5::Joint),
 ];
+
+/// A coarse model: its name, its propulsion rule on a coarse grid of `f` fine slots per slot,
+/// and the step it climbs with.
+type CoarseModel = (&'static str, fn(usize) -> Propulsion, Step5);
 
 /// How many of [`COARSE_MODELS`] a multilevel plan explores.
 fn coarse_models(multi_start: bool) -> usize {
@@ -335,28 +343,6 @@ fn coarse_models(multi_start: bool) -> usize {
         COARSE_MODELS.len()
     } else {
         3
-    }
-}
-
-/// How a coarse model charges propulsion ([`context::Propulsion`]).
-#[derive(Debug, Clone, Copy)]
-enum CoarseEnergy {
-    /// At each coarse slot's first velocity.
-    FirstVelocity,
-    /// By the two-point Gauss rule over its fine slots.
-    GaussTwoPoint,
-    /// Summed over its fine slots: exact.
-    FineSlots,
-}
-
-impl CoarseEnergy {
-    /// The rule on a coarse grid of `f` fine slots per slot.
-    fn rule(self, f: usize) -> context::Propulsion {
-        match self {
-            CoarseEnergy::FirstVelocity => context::Propulsion::first_velocity(),
-            CoarseEnergy::GaussTwoPoint => context::Propulsion::gauss_two_point(f),
-            CoarseEnergy::FineSlots => context::Propulsion::fine_slots(f),
-        }
     }
 }
 
@@ -485,12 +471,11 @@ pub const RESTART_ITERATIONS: u32 = 8;
 /// 15.40 to 15.94 finished).
 fn climb(
     coarse: &Coarse,
-    (model, energy, step): (&str, CoarseEnergy, Step5),
+    (model, rule, step): CoarseModel,
     obs: &dyn Observer,
 ) -> Result<Finished, PlanError> {
     let f = coarse.factor;
-    let cctx =
-        Context::new(coarse.scenario, coarse.mission.clone()).with_propulsion(energy.rule(f));
+    let cctx = Context::new(coarse.scenario, coarse.mission.clone()).with_propulsion(rule(f));
     let starts = starts_with_step(&cctx, coarse.design, coarse.start_set, step, obs)?;
     let level = format!("{} s slots, {model}", coarse.scenario.slot_s);
     let climbed = run_starts(&cctx, starts, coarse.options, &level, obs)?;
