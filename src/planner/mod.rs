@@ -16,6 +16,7 @@ mod algorithm;
 mod causality;
 mod cones;
 mod context;
+mod cores;
 mod initial;
 mod joint;
 mod kinematics;
@@ -44,6 +45,7 @@ pub use ranking::RANKED_AFTER_ITERATIONS;
 use crate::conic::ConicError;
 use crate::model::{evaluate, validate::validate_with, Evaluation, Plan, Scenario};
 use context::{Context, Propulsion};
+use cores::{Cores, Held};
 
 /// Which design to plan.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -181,23 +183,27 @@ fn run_starts(
     obs: &dyn Observer,
 ) -> Result<Finished, PlanError> {
     use rayon::prelude::*;
-    let results: Vec<(String, Result<algorithm::RunResult, PlanError>)> = starts
-        .into_par_iter()
-        .map(|st| {
-            let name = if level.is_empty() {
-                st.name
-            } else {
-                format!("{} ({level})", st.name)
-            };
-            let opts = algorithm::RunOptions {
-                step: st.step,
-                name: name.clone(),
-                ..base.clone()
-            };
-            let r = algorithm::run(ctx, st.iterate, &opts, obs);
-            (name, r)
-        })
-        .collect();
+    let run_one = |st: Start| {
+        let name = if level.is_empty() {
+            st.name
+        } else {
+            format!("{} ({level})", st.name)
+        };
+        let opts = algorithm::RunOptions {
+            step: st.step,
+            name: name.clone(),
+            ..base.clone()
+        };
+        let r = algorithm::run(ctx, st.iterate, &opts, obs);
+        (name, r)
+    };
+    // A single start runs on the calling thread: a climb's thread holds a core of its plan
+    // (module `cores`) and would only wait for the pool's.
+    let results: Vec<(String, Result<algorithm::RunResult, PlanError>)> = if starts.len() == 1 {
+        starts.into_iter().map(run_one).collect()
+    } else {
+        starts.into_par_iter().map(run_one).collect()
+    };
     let n = ctx.n() as f64;
     best_of(
         results
@@ -381,9 +387,9 @@ fn multilevel_plan(
 }
 
 /// The multilevel plan with the first `n_models` coarse models, each climbing on its own
-/// thread as `cbase` says and then finished on the mission's grid as `fbase` says. Only the
-/// best climb is sure to be finished to the end (on one thread an earlier climb's fine run
-/// also is, before the next is ranked): the one whose fine run ranks highest after a few
+/// thread as `cbase` says and then finished on the mission's grid as `fbase` says, on one of
+/// as many cores as the caller's thread pool has threads (module `cores`). Only the best
+/// climb is sure to be finished to the end: the one whose fine run ranks highest after a few
 /// iterations, or at its end if it ends sooner (module `ranking`; ties to the earlier
 /// model); the next one is finished should it fail. A finish that is only the transfer
 /// (`fbase` with no iterations, the anytime quick plan) is ranked at its start.
@@ -395,7 +401,6 @@ fn multilevel_runs(
     (n_models, restart_iterations): (usize, u32),
     obs: &dyn Observer,
 ) -> Result<Finished, PlanError> {
-    use rayon::prelude::*;
     let (cs, cm) = multilevel::coarsen(ctx.scenario, &ctx.mission, f);
     let coarse = Coarse {
         scenario: &cs,
@@ -407,33 +412,48 @@ fn multilevel_runs(
         restart_iterations,
     };
     let models = &COARSE_MODELS[..n_models];
-    // Each climb is finished on the mission's grid as soon as it has climbed, while the
-    // others may still run, until one of them outranks it: the best climb's fine run never
-    // waits for the others.
+    // Each climb is finished on the mission's grid as soon as it has climbed, on its own
+    // thread and on one of the plan's cores (as many as the caller's thread pool has
+    // threads), until one of them outranks it. Once ranked, a fine run hands its core to a
+    // climb yet to begin, and the best paused run goes on as soon as a core is free.
     let ranking = ranking::Ranking::new(n_models);
-    let chains: Vec<(&str, Result<ranking::Chain, PlanError>)> = models
-        .par_iter()
-        .enumerate()
-        .map(|(i, &model)| {
-            let chain = climb(&coarse, model, obs).map(|climbed| {
-                let speculative = ranking::Speculative {
-                    inner: obs,
-                    ranking: &ranking,
-                    index: i,
-                };
-                let fine = finish_on_mission_grid(ctx, f, &climbed, fbase, &speculative);
-                ranking::Chain { climbed, fine }
-            });
-            // Ranked at its end, if not before (a failed climb or fine run last).
-            let end = chain
-                .as_ref()
-                .ok()
-                .and_then(|c| c.fine.as_ref().ok())
-                .map_or(f64::NEG_INFINITY, |d| d.run.see_bits_per_joule);
-            ranking.record(i, end);
-            (model.0, chain)
-        })
-        .collect();
+    let cores = Cores::new(rayon::current_num_threads(), n_models);
+    let chain = |i: usize, model: CoarseModel| {
+        let core = Held::begin(&cores, i);
+        let chain = climb(&coarse, model, obs).map(|climbed| {
+            let speculative = ranking::Speculative {
+                inner: obs,
+                ranking: &ranking,
+                index: i,
+                core: &core,
+            };
+            let fine = finish_on_mission_grid(ctx, f, &climbed, fbase, &speculative);
+            ranking::Chain { climbed, fine }
+        });
+        // Ranked at its end, if not before (a failed climb or fine run last).
+        let end = chain
+            .as_ref()
+            .ok()
+            .and_then(|c| c.fine.as_ref().ok())
+            .map_or(f64::NEG_INFINITY, |d| d.run.see_bits_per_joule);
+        ranking.record(i, end);
+        core.ranks_changed();
+        (model.0, chain)
+    };
+    let chains: Vec<(&str, Result<ranking::Chain, PlanError>)> = std::thread::scope(|s| {
+        let threads: Vec<_> = models
+            .iter()
+            .enumerate()
+            .map(|(i, &model)| s.spawn(move || chain(i, model)))
+            .collect();
+        threads
+            .into_iter()
+            .map(|t| {
+                t.join()
+                    .unwrap_or_else(|panic| std::panic::resume_unwind(panic))
+            })
+            .collect()
+    });
     ranking::best_finished(chains, &ranking, |climbed| {
         finish_on_mission_grid(ctx, f, climbed, fbase, obs)
     })

@@ -11,6 +11,7 @@
 
 use std::sync::Mutex;
 
+use super::cores::Held;
 use super::observe::{Observer, Progress, SolveStats, Work};
 use super::{Finished, PlanError};
 
@@ -75,12 +76,14 @@ impl Ranking {
 }
 
 /// The observer of climb `index`'s fine run while the others may still run: `inner` sees
-/// everything; the climb is ranked at its [`RANKED_AFTER_ITERATIONS`]-th outer iteration; a stop is
-/// asked for when `inner` asks or another climb outranks this one.
+/// everything; the climb is ranked at its [`RANKED_AFTER_ITERATIONS`]-th outer iteration, and
+/// there hands its `core` over to a climb yet to begin (module `cores`); a stop is asked for
+/// when `inner` asks or another climb outranks this one.
 pub struct Speculative<'a> {
     pub inner: &'a dyn Observer,
     pub ranking: &'a Ranking,
     pub index: usize,
+    pub core: &'a Held<'a>,
 }
 
 impl Observer for Speculative<'_> {
@@ -91,10 +94,13 @@ impl Observer for Speculative<'_> {
         self.inner.end(work, solve);
     }
     fn progress(&self, p: &Progress<'_>) {
+        self.inner.progress(p);
         if p.iteration == RANKED_AFTER_ITERATIONS {
             self.ranking.record(self.index, p.see_bits_per_joule);
+            self.core.ranks_changed();
+            let rank = self.ranking.rank(self.index).unwrap_or(f64::NEG_INFINITY);
+            self.core.hand_over(rank, || self.stop_requested());
         }
-        self.inner.progress(p);
     }
     fn stop_requested(&self) -> bool {
         self.inner.stop_requested() || self.ranking.outranked(self.index)
@@ -173,6 +179,7 @@ pub fn best_finished(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::planner::cores::Cores;
     use crate::planner::observe::Silent;
 
     #[test]
@@ -212,10 +219,13 @@ mod tests {
         }
         let r = Ranking::new(2);
         r.record(1, 5.0);
+        let cores = Cores::new(1, 1);
+        let core = Held::begin(&cores, 0);
         let spec = |inner: &'static dyn Observer| Speculative {
             inner,
             ranking: &r,
             index: 1,
+            core: &core,
         };
         assert!(!spec(&Silent).stop_requested());
         assert!(spec(&Stop).stop_requested());
@@ -226,10 +236,13 @@ mod tests {
     #[test]
     fn a_fine_run_is_ranked_at_its_ranked_iteration() {
         let r = Ranking::new(2);
+        let cores = Cores::new(1, 1);
+        let core = Held::begin(&cores, 0);
         let spec = Speculative {
             inner: &Silent,
             ranking: &r,
             index: 1,
+            core: &core,
         };
         let at = |iteration, see| Progress {
             run: "fine",
