@@ -224,9 +224,9 @@ fn one_thread_gives_the_same_plan_as_two() {
     assert_eq!(pooled.plan, single.plan);
     assert_eq!(pooled.evaluation, single.evaluation);
     assert_eq!(pooled.start, single.start);
-    // On one thread the best climb's fine run is never stopped (an earlier climb's fine run
-    // ends before the next climb begins; a later one is stopped only by a better rank), so
-    // the same plan on two says it was not stopped there either. The work
+    // On one thread every climb is ranked before any fine run goes on past its rank (each
+    // pauses there while a climb is yet to begin), so the best climb's fine run is never
+    // stopped, and the same plan on two says it was not stopped there either. The work
     // does not depend on the threads either (an outranked fine run counts up to its rank).
     assert_eq!(pooled.equivalent_iterations, single.equivalent_iterations);
 }
