@@ -2,11 +2,10 @@
 //!
 //! Each climb runs on its own thread and computes only while it holds one of the plan's
 //! cores. A climb that has been ranked (module `ranking`) but whose fine run goes on hands
-//! its core over to a climb that has yet to begin, and waits for a core again: no climb's
-//! fine run, which may be the plan, runs on speculatively while another climb still waits to
-//! be ranked, and a free core takes up the best waiting fine run wherever it paused. Which
-//! thread computes when changes nothing but the time: a paused run goes on from where it
-//! stopped.
+//! its core over to a climb that has yet to begin, and waits for a core again: no fine run
+//! goes on past its rank while a climb has yet to begin, and once all have begun a free core
+//! takes up the best-ranked paused fine run. Which thread computes when changes nothing but
+//! the time: a paused run goes on from where it paused.
 
 use std::sync::atomic::{AtomicBool, Ordering::SeqCst};
 use std::sync::{Condvar, Mutex, MutexGuard};
