@@ -7,6 +7,7 @@
 //! takes up the best-ranked paused fine run. Which thread computes when changes nothing but
 //! the time: a paused run goes on from where it paused.
 
+use std::panic::{self, AssertUnwindSafe};
 use std::sync::atomic::{AtomicBool, Ordering::SeqCst};
 use std::sync::{Condvar, Mutex, MutexGuard};
 
@@ -22,9 +23,18 @@ struct State {
     next: usize,
     /// The SEE each paused fine run was ranked at, by climb index.
     paused: Vec<Option<f64>>,
+    /// Climbs that will not begin (their thread could not be started).
+    skipped: Vec<bool>,
 }
 
 impl State {
+    /// The next climb to begin is the first not skipped.
+    fn skip_skipped(&mut self) {
+        while self.next < self.skipped.len() && self.skipped[self.next] {
+            self.next += 1;
+        }
+    }
+
     /// Whether some climb has yet to begin.
     fn to_begin(&self) -> bool {
         self.next < self.paused.len()
@@ -52,13 +62,15 @@ impl Cores {
                 free: cores.max(1),
                 next: 0,
                 paused: vec![None; climbs],
+                skipped: vec![false; climbs],
             }),
             changed: Condvar::new(),
         }
     }
 
     fn lock(&self) -> MutexGuard<'_, State> {
-        // A panic elsewhere leaves the counts whole (each change is one statement): go on.
+        // A panic elsewhere leaves the counts whole (no change spans a call that can panic,
+        // and a panicking `give_up` is undone): go on.
         self.state.lock().unwrap_or_else(|e| e.into_inner())
     }
 
@@ -74,6 +86,15 @@ impl Cores {
         }
         st.free -= 1;
         st.next += 1;
+        st.skip_skipped();
+        self.changed.notify_all();
+    }
+
+    /// Climb `i` will not begin: the climbs after it do not wait for it.
+    pub fn skip(&self, i: usize) {
+        let mut st = self.lock();
+        st.skipped[i] = true;
+        st.skip_skipped();
         self.changed.notify_all();
     }
 
@@ -90,7 +111,17 @@ impl Cores {
         st.paused[i] = Some(see);
         self.changed.notify_all();
         loop {
-            if give_up() {
+            // A panicking `give_up` leaves no paused run behind for the others to wait on.
+            let give_up = match panic::catch_unwind(AssertUnwindSafe(&give_up)) {
+                Ok(give_up) => give_up,
+                Err(panic) => {
+                    st.paused[i] = None;
+                    self.changed.notify_all();
+                    drop(st);
+                    panic::resume_unwind(panic);
+                }
+            };
+            if give_up {
                 st.paused[i] = None;
                 self.changed.notify_all();
                 return false;
@@ -146,7 +177,8 @@ impl<'a> Held<'a> {
     /// The climb, ranked at `see`, hands its core over to a climb yet to begin and waits for
     /// one again, or gives up (see [`Cores::hand_over`]); once given up it holds none.
     pub fn hand_over(&self, see: f64, give_up: impl Fn() -> bool) {
-        if self.held.load(SeqCst) {
+        // Not held while handed over: should `give_up` panic, the core is given back already.
+        if self.held.swap(false, SeqCst) {
             let held = self.cores.hand_over(self.index, see, give_up);
             self.held.store(held, SeqCst);
         }
@@ -170,6 +202,7 @@ mod tests {
         let st = |paused: Vec<Option<f64>>| State {
             free: 1,
             next: paused.len(),
+            skipped: vec![false; paused.len()],
             paused,
         };
         assert_eq!(
@@ -235,5 +268,45 @@ mod tests {
         });
         assert_eq!(begun.into_inner().unwrap(), [0, 1, 2, 3]);
         assert_eq!(cores.lock().free, 1);
+    }
+
+    #[test]
+    fn a_skipped_climb_is_not_waited_for() {
+        // Climb 1's thread could not be started: climb 2 begins after climb 0, and climb 0's
+        // rank finds no climb yet to begin once climb 2 has.
+        let cores = Cores::new(1, 3);
+        cores.skip(1);
+        let begun = Mutex::new(Vec::new());
+        std::thread::scope(|s| {
+            let first = Held::begin(&cores, 0);
+            s.spawn(|| {
+                let _core = Held::begin(&cores, 2);
+                begun.lock().unwrap().push(2);
+            });
+            first.hand_over(1.0, || false);
+            begun.lock().unwrap().push(0);
+        });
+        assert_eq!(begun.into_inner().unwrap(), [2, 0]);
+        assert_eq!(cores.lock().free, 1);
+    }
+
+    #[test]
+    fn a_panicking_give_up_gives_the_core_back_once_and_leaves_no_paused_run() {
+        let cores = Cores::new(1, 2);
+        std::thread::scope(|s| {
+            let first = s.spawn(|| {
+                let core = Held::begin(&cores, 0);
+                // Climb 1 is yet to begin; the observer asked whether to give up panics.
+                core.hand_over(1.0, || panic!("an observer panics"));
+            });
+            let _second = Held::begin(&cores, 1);
+            assert!(
+                first.join().is_err(),
+                "the panic reaches the climb's thread"
+            );
+        });
+        let st = cores.lock();
+        assert_eq!(st.free, 1, "given back once");
+        assert_eq!(st.paused, [None, None]);
     }
 }

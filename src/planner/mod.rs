@@ -173,14 +173,38 @@ struct Finished {
     slot_iterations: f64,
 }
 
-/// Runs every start (in parallel), keeping the best finite result; ties go to the earlier
-/// start, so the choice never depends on which thread finished first.
+/// Runs every start (in parallel on the caller's thread pool; a single one on the calling
+/// thread), keeping the best finite result; ties go to the earlier start, so the choice
+/// never depends on which thread finished first.
 fn run_starts(
     ctx: &Context,
     starts: Vec<Start>,
     base: &algorithm::RunOptions,
     level: &str,
     obs: &dyn Observer,
+) -> Result<Finished, PlanError> {
+    run_starts_on(ctx, starts, base, level, obs, true)
+}
+
+/// As [`run_starts`], one start after the other on the calling thread: a climb's thread
+/// holds one of its plan's cores (module `cores`), and the pool's threads are not its own.
+fn run_starts_in_turn(
+    ctx: &Context,
+    starts: Vec<Start>,
+    base: &algorithm::RunOptions,
+    level: &str,
+    obs: &dyn Observer,
+) -> Result<Finished, PlanError> {
+    run_starts_on(ctx, starts, base, level, obs, false)
+}
+
+fn run_starts_on(
+    ctx: &Context,
+    starts: Vec<Start>,
+    base: &algorithm::RunOptions,
+    level: &str,
+    obs: &dyn Observer,
+    in_parallel: bool,
 ) -> Result<Finished, PlanError> {
     use rayon::prelude::*;
     let run_one = |st: Start| {
@@ -197,13 +221,12 @@ fn run_starts(
         let r = algorithm::run(ctx, st.iterate, &opts, obs);
         (name, r)
     };
-    // A single start runs on the calling thread: a climb's thread holds a core of its plan
-    // (module `cores`) and would only wait for the pool's.
-    let results: Vec<(String, Result<algorithm::RunResult, PlanError>)> = if starts.len() == 1 {
-        starts.into_iter().map(run_one).collect()
-    } else {
-        starts.into_par_iter().map(run_one).collect()
-    };
+    let results: Vec<(String, Result<algorithm::RunResult, PlanError>)> =
+        if in_parallel && starts.len() > 1 {
+            starts.into_par_iter().map(run_one).collect()
+        } else {
+            starts.into_iter().map(run_one).collect()
+        };
     let n = ctx.n() as f64;
     best_of(
         results
@@ -428,7 +451,11 @@ fn multilevel_runs(
                 core: &core,
             };
             let fine = finish_on_mission_grid(ctx, f, &climbed, fbase, &speculative);
-            ranking::Chain { climbed, fine }
+            ranking::Chain {
+                climbed,
+                fine,
+                fine_slots: ctx.n(),
+            }
         });
         // Ranked at its end, if not before (a failed climb or fine run last).
         let end = chain
@@ -444,13 +471,28 @@ fn multilevel_runs(
         let threads: Vec<_> = models
             .iter()
             .enumerate()
-            .map(|(i, &model)| s.spawn(move || chain(i, model)))
+            .map(|(i, &model)| {
+                let thread = std::thread::Builder::new().spawn_scoped(s, move || chain(i, model));
+                if thread.is_err() {
+                    // The climbs after it, and the ranks, do not wait for it.
+                    ranking.record(i, f64::NEG_INFINITY);
+                    cores.skip(i);
+                }
+                (model.0, thread)
+            })
             .collect();
         threads
             .into_iter()
-            .map(|t| {
-                t.join()
-                    .unwrap_or_else(|panic| std::panic::resume_unwind(panic))
+            .map(|(model, thread)| match thread {
+                Ok(t) => t
+                    .join()
+                    .unwrap_or_else(|panic| std::panic::resume_unwind(panic)),
+                Err(e) => (
+                    model,
+                    Err(PlanError::NoValidPlan(format!(
+                        "the climb's thread could not be started ({e})"
+                    ))),
+                ),
             })
             .collect()
     });
@@ -498,7 +540,7 @@ fn climb(
     let cctx = Context::new(coarse.scenario, coarse.mission.clone()).with_propulsion(rule(f));
     let starts = starts_with_step(&cctx, coarse.design, coarse.start_set, step, obs)?;
     let level = format!("{} s slots, {model}", coarse.scenario.slot_s);
-    let climbed = run_starts(&cctx, starts, coarse.options, &level, obs)?;
+    let climbed = run_starts_in_turn(&cctx, starts, coarse.options, &level, obs)?;
     if !climbed.run.converged || coarse.restart_iterations == 0 {
         return Ok(climbed);
     }

@@ -22,9 +22,12 @@ use super::{Finished, PlanError};
 /// (`docs/DESIGN.md`, multilevel start).
 pub const RANKED_AFTER_ITERATIONS: u32 = 10;
 
-/// Each climb's rank (`NEG_INFINITY` for a failed climb or fine run), by model index.
+/// Each climb's rank (`NEG_INFINITY` for a failed climb or fine run), by model index, and
+/// whether its fine run was ranked at its [`RANKED_AFTER_ITERATIONS`]-th iteration (not at
+/// its end).
 pub struct Ranking {
     see: Mutex<Vec<Option<f64>>>,
+    at_rank_iteration: Mutex<Vec<bool>>,
 }
 
 impl Ranking {
@@ -32,7 +35,28 @@ impl Ranking {
     pub fn new(climbs: usize) -> Self {
         Ranking {
             see: Mutex::new(vec![None; climbs]),
+            at_rank_iteration: Mutex::new(vec![false; climbs]),
         }
+    }
+
+    /// Climb `i`'s fine run ranks at `see_bits_per_joule` at its
+    /// [`RANKED_AFTER_ITERATIONS`]-th iteration (see [`Ranking::record`]).
+    pub fn record_at_rank_iteration(&self, i: usize, see_bits_per_joule: f64) {
+        if self.rank(i).is_none() {
+            let mut at = self
+                .at_rank_iteration
+                .lock()
+                .unwrap_or_else(|e| e.into_inner());
+            at[i] = true;
+        }
+        self.record(i, see_bits_per_joule);
+    }
+
+    /// Whether climb `i` was ranked at its fine run's [`RANKED_AFTER_ITERATIONS`]-th iteration.
+    pub fn ranked_at_rank_iteration(&self, i: usize) -> bool {
+        self.at_rank_iteration
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())[i]
     }
 
     fn with<R>(&self, f: impl FnOnce(&mut Vec<Option<f64>>) -> R) -> R {
@@ -96,7 +120,8 @@ impl Observer for Speculative<'_> {
     fn progress(&self, p: &Progress<'_>) {
         self.inner.progress(p);
         if p.iteration == RANKED_AFTER_ITERATIONS {
-            self.ranking.record(self.index, p.see_bits_per_joule);
+            self.ranking
+                .record_at_rank_iteration(self.index, p.see_bits_per_joule);
             self.core.ranks_changed();
             let rank = self.ranking.rank(self.index).unwrap_or(f64::NEG_INFINITY);
             self.core.hand_over(rank, || self.stop_requested());
@@ -111,21 +136,21 @@ impl Observer for Speculative<'_> {
 pub struct Chain {
     pub climbed: Finished,
     pub fine: Result<Finished, PlanError>,
+    /// Slots of the fine run's grid.
+    pub fine_slots: usize,
 }
 
 impl Chain {
-    /// The work of the climb and the fine run, one after the other. An outranked climb's fine
-    /// run counts only the iterations it takes to be ranked: how far it went on depends on
-    /// when the best was ranked, and the work must not depend on the threads' timing.
-    fn slot_iterations(&self, outranked: bool) -> f64 {
-        let fine = self.fine.as_ref().map_or(0.0, |d| {
-            let ran = d.run.iterations;
-            if outranked && ran > RANKED_AFTER_ITERATIONS {
-                d.slot_iterations * f64::from(RANKED_AFTER_ITERATIONS) / f64::from(ran)
-            } else {
-                d.slot_iterations
-            }
-        });
+    /// The work of the climb and the fine run, one after the other. A fine run outranked
+    /// after its [`RANKED_AFTER_ITERATIONS`]-th iteration counts only those iterations: how
+    /// far it went on, and whether it failed on the way, depends on when the best was ranked,
+    /// and the work must not depend on the threads' timing.
+    fn slot_iterations(&self, outranked_after_rank_iteration: bool) -> f64 {
+        let fine = if outranked_after_rank_iteration {
+            f64::from(RANKED_AFTER_ITERATIONS) * self.fine_slots as f64
+        } else {
+            self.fine.as_ref().map_or(0.0, |d| d.slot_iterations)
+        };
         self.climbed.slot_iterations + fine
     }
 }
@@ -142,7 +167,10 @@ pub fn best_finished(
     let work = chains
         .iter()
         .enumerate()
-        .filter_map(|(i, (_, c))| Some(c.as_ref().ok()?.slot_iterations(ranking.outranked(i))))
+        .filter_map(|(i, (_, c))| {
+            let cut = ranking.outranked(i) && ranking.ranked_at_rank_iteration(i);
+            Some(c.as_ref().ok()?.slot_iterations(cut))
+        })
         .fold(0.0, f64::max);
     let mut errors = Vec::new();
     let mut order = Vec::new();
@@ -290,6 +318,7 @@ mod tests {
         Ok(Chain {
             climbed: finished(model, 20.0, 100.0),
             fine,
+            fine_slots: 100,
         })
     }
 
@@ -303,9 +332,10 @@ mod tests {
         // longest path: the outranked chain's climb (100) and the ten of its 30 fine
         // iterations (of 100 slot-iterations each) that ranked it, whatever it ran after.
         let r = Ranking::new(3);
-        r.record(0, 5.0);
+        r.record_at_rank_iteration(0, 5.0);
         r.record(1, 7.0);
         r.record(2, f64::NEG_INFINITY);
+        assert!(r.ranked_at_rank_iteration(0) && !r.ranked_at_rank_iteration(1));
         let ranked_after = f64::from(RANKED_AFTER_ITERATIONS);
         let chains = |a_ran: u32| {
             vec![
@@ -323,16 +353,25 @@ mod tests {
             assert_eq!(plan.name, "fine b");
             assert_eq!(plan.slot_iterations, 100.0 + 100.0 * ranked_after);
         }
+        // Had the outranked fine run failed after its rank (as it might, had the best been
+        // ranked later), the work is the same.
+        let mut failed_after = chains(RANKED_AFTER_ITERATIONS + 5);
+        failed_after[0].1.as_mut().expect("a chain").fine = Err(failed());
+        let plan = best_finished(failed_after, &r, refinish).expect("a plan");
+        assert_eq!(plan.slot_iterations, 100.0 + 100.0 * ranked_after);
         // The best climb's fine run failed after it was ranked: the next climb, whose own
-        // fine run may have been stopped, is finished afresh after the others.
+        // fine run was stopped after its rank, is finished afresh after the others: its
+        // climb (100) and the ten fine iterations to its rank (1000), then the finish (50).
+        let stopped_at = RANKED_AFTER_ITERATIONS + 3;
+        let stopped = ran("stopped a", 5.1, 100.0 * f64::from(stopped_at), stopped_at);
         let chains = vec![
-            ("a", chain("a", Ok(finished("stopped a", 5.1, 300.0)))),
+            ("a", chain("a", Ok(stopped))),
             ("b", chain("b", Err(failed()))),
         ];
         let refinish = |c: &Finished| Ok(finished(&format!("afresh {}", c.name), 5.5, 50.0));
         let plan = best_finished(chains, &r, refinish).expect("a plan");
         assert_eq!(plan.name, "afresh a");
-        assert_eq!(plan.slot_iterations, 450.0);
+        assert_eq!(plan.slot_iterations, 100.0 + 100.0 * ranked_after + 50.0);
         // A NaN ranks last, not first.
         let nan = Ranking::new(2);
         nan.record(0, f64::NAN);
