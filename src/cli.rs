@@ -235,7 +235,7 @@ struct BenchArgs {
     /// and DCF/wo on every scenario file (*.yaml) of DIR, e.g. bench/scenarios.
     #[arg(long, value_name = "DIR")]
     scenarios: Option<PathBuf>,
-    /// Scenarios planned at once with --scenarios (times are then per busy core).
+    /// Scenarios planned at once with --scenarios, each on one core (its times are one-core times).
     #[arg(long, default_value_t = 1)]
     jobs: usize,
     /// Instead of the figures above: the anytime curve at T = 300 s, the SEE of each plan

@@ -92,49 +92,61 @@ pub fn scenario_files(dir: &Path) -> Result<Vec<PathBuf>, BenchError> {
 }
 
 /// Plans every scenario file with the default design, plain Algorithm 1 and DCF/wo, `jobs`
-/// scenarios at a time; rows in file order.
+/// scenarios at a time, each on one core; rows in file order.
 pub fn compare_scenarios(
     files: &[PathBuf],
     jobs: usize,
     on_row: &(dyn Fn(&ScenarioRow) + Sync),
 ) -> Result<Vec<ScenarioRow>, BenchError> {
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(jobs.max(1))
-        .build()
-        .map_err(|e| BenchError::Pool(e.to_string()))?;
-    pool.install(|| {
+    let pool = |threads: usize| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .map_err(|e| BenchError::Pool(e.to_string()))
+    };
+    pool(jobs.max(1))?.install(|| {
         files
             .par_iter()
             .map(|path| {
-                let base = load_scenario(path)?;
-                let name = path
-                    .file_stem()
-                    .map(|s| s.to_string_lossy().into_owned())
-                    .unwrap_or_default();
-                let mut default = base.clone();
-                default.joint_step = true;
-                let mut alg1 = base.clone();
-                alg1.joint_step = false;
-                let what = |d: &str| format!("{} ({d})", path.display());
-                let (see_d, t_d) = plan_timed(&default, Design::Proposed, &what("default"))?;
-                let (see_a, t_a) = plan_timed(&alg1, Design::Proposed, &what("algorithm 1"))?;
-                let (see_c, _) = plan_timed(&base, Design::Dcf, &what("dcf"))?;
-                let row = ScenarioRow {
-                    name,
-                    horizon_s: base.horizon_s,
-                    eavesdroppers: base.eavesdroppers_xy_m.len(),
-                    default_bits_per_joule: see_d,
-                    algorithm1_bits_per_joule: see_a,
-                    dcf_bits_per_joule: see_c,
-                    ratio_to_algorithm1: see_d / see_a,
-                    default_time_s: t_d,
-                    algorithm1_time_s: t_a,
-                };
-                on_row(&row);
-                Ok(row)
+                // A plan's climbs take as many cores as its pool has threads (module
+                // `planner::cores`): one each, so that `jobs` plans keep `jobs` cores busy.
+                pool(1)?.install(|| compare_one(path, on_row))
             })
             .collect()
     })
+}
+
+/// One row of [`compare_scenarios`].
+fn compare_one(
+    path: &Path,
+    on_row: &(dyn Fn(&ScenarioRow) + Sync),
+) -> Result<ScenarioRow, BenchError> {
+    let base = load_scenario(path)?;
+    let name = path
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let mut default = base.clone();
+    default.joint_step = true;
+    let mut alg1 = base.clone();
+    alg1.joint_step = false;
+    let what = |d: &str| format!("{} ({d})", path.display());
+    let (see_d, t_d) = plan_timed(&default, Design::Proposed, &what("default"))?;
+    let (see_a, t_a) = plan_timed(&alg1, Design::Proposed, &what("algorithm 1"))?;
+    let (see_c, _) = plan_timed(&base, Design::Dcf, &what("dcf"))?;
+    let row = ScenarioRow {
+        name,
+        horizon_s: base.horizon_s,
+        eavesdroppers: base.eavesdroppers_xy_m.len(),
+        default_bits_per_joule: see_d,
+        algorithm1_bits_per_joule: see_a,
+        dcf_bits_per_joule: see_c,
+        ratio_to_algorithm1: see_d / see_a,
+        default_time_s: t_d,
+        algorithm1_time_s: t_a,
+    };
+    on_row(&row);
+    Ok(row)
 }
 
 /// A warm replan after the (first) eavesdropper moves `move_m` metres (along +x), from the
