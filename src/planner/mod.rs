@@ -467,6 +467,8 @@ fn multilevel_runs(
         core.ranks_changed();
         (model.0, chain)
     };
+    // (The climbs' threads inherit the calling thread's priority: the node lowers its
+    // solve's thread, `docs/DESIGN.md`, anytime planning.)
     let chains: Vec<(&str, Result<ranking::Chain, PlanError>)> = std::thread::scope(|s| {
         let threads: Vec<_> = models
             .iter()
