@@ -474,7 +474,10 @@ fn multilevel_runs(
             .iter()
             .enumerate()
             .map(|(i, &model)| {
-                let thread = std::thread::Builder::new().spawn_scoped(s, move || chain(i, model));
+                // Named for `top -H` and debuggers (Linux keeps 15 bytes).
+                let thread = std::thread::Builder::new()
+                    .name(format!("climb {i}"))
+                    .spawn_scoped(s, move || chain(i, model));
                 if thread.is_err() {
                     // The climbs after it, and the ranks, do not wait for it.
                     ranking.record(i, f64::NEG_INFINITY);
