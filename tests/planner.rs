@@ -207,7 +207,7 @@ fn the_multilevel_plan_is_deterministic_and_reports_every_run() {
 }
 
 #[test]
-fn one_thread_gives_the_same_plan_as_two() {
+fn one_two_or_four_threads_give_the_same_plan() {
     // Two threads even on a one-CPU machine: the climbs and their fine runs then interleave
     // as the scheduler has it, and the ranking must not care.
     let mut s = Scenario::paper();
@@ -224,6 +224,10 @@ fn one_thread_gives_the_same_plan_as_two() {
     assert_eq!(pooled.plan, single.plan);
     assert_eq!(pooled.evaluation, single.evaluation);
     assert_eq!(pooled.start, single.start);
+    // A core for every climb: none pauses at its rank (module `cores`), the same plan.
+    let wide = on(4);
+    assert_eq!(wide.plan, single.plan);
+    assert_eq!(wide.equivalent_iterations, single.equivalent_iterations);
     // On one thread every climb is ranked before any fine run goes on past its rank (each
     // pauses there while a climb is yet to begin), so the best climb's fine run is never
     // stopped, and the same plan on two says it was not stopped there either. The work
