@@ -22,78 +22,79 @@ use super::{Finished, PlanError};
 /// (`docs/DESIGN.md`, multilevel start).
 pub const RANKED_AFTER_ITERATIONS: u32 = 10;
 
-/// Each climb's rank (`NEG_INFINITY` for a failed climb or fine run), by model index, and
-/// whether its fine run was ranked at its [`RANKED_AFTER_ITERATIONS`]-th iteration (not at
-/// its end).
+/// Each climb's rank (`NEG_INFINITY` for a failed climb or fine run), by model index.
 pub struct Ranking {
-    see: Mutex<Vec<Option<f64>>>,
-    at_rank_iteration: Mutex<Vec<bool>>,
+    ranks: Mutex<Vec<Option<Rank>>>,
+}
+
+#[derive(Debug, Clone, Copy)]
+struct Rank {
+    see: f64,
+    /// Recorded at the fine run's [`RANKED_AFTER_ITERATIONS`]-th iteration, not at its end.
+    at_rank_iteration: bool,
 }
 
 impl Ranking {
     /// A ranking of `climbs` climbs, none ranked.
     pub fn new(climbs: usize) -> Self {
         Ranking {
-            see: Mutex::new(vec![None; climbs]),
-            at_rank_iteration: Mutex::new(vec![false; climbs]),
+            ranks: Mutex::new(vec![None; climbs]),
         }
     }
 
-    /// Climb `i`'s fine run ranks at `see_bits_per_joule` at its
-    /// [`RANKED_AFTER_ITERATIONS`]-th iteration (see [`Ranking::record`]).
-    pub fn record_at_rank_iteration(&self, i: usize, see_bits_per_joule: f64) {
-        if self.rank(i).is_none() {
-            let mut at = self
-                .at_rank_iteration
-                .lock()
-                .unwrap_or_else(|e| e.into_inner());
-            at[i] = true;
-        }
-        self.record(i, see_bits_per_joule);
-    }
-
-    /// Whether climb `i` was ranked at its fine run's [`RANKED_AFTER_ITERATIONS`]-th iteration.
-    pub fn ranked_at_rank_iteration(&self, i: usize) -> bool {
-        self.at_rank_iteration
-            .lock()
-            .unwrap_or_else(|e| e.into_inner())[i]
-    }
-
-    fn with<R>(&self, f: impl FnOnce(&mut Vec<Option<f64>>) -> R) -> R {
-        // A panic elsewhere cannot leave the SEE values half written: keep going.
-        let mut see = self.see.lock().unwrap_or_else(|e| e.into_inner());
-        f(&mut see)
+    fn with<R>(&self, f: impl FnOnce(&mut Vec<Option<Rank>>) -> R) -> R {
+        // A panic elsewhere cannot leave the ranks half written: keep going.
+        let mut ranks = self.ranks.lock().unwrap_or_else(|e| e.into_inner());
+        f(&mut ranks)
     }
 
     /// Climb `i` ranks at `see_bits_per_joule`, unless it is ranked already (a fine run that
     /// went on past [`RANKED_AFTER_ITERATIONS`] keeps the rank it had there).
     pub fn record(&self, i: usize, see_bits_per_joule: f64) {
+        self.record_as(i, see_bits_per_joule, false);
+    }
+
+    /// As [`Ranking::record`], at climb `i`'s fine run's [`RANKED_AFTER_ITERATIONS`]-th
+    /// iteration.
+    pub fn record_at_rank_iteration(&self, i: usize, see_bits_per_joule: f64) {
+        self.record_as(i, see_bits_per_joule, true);
+    }
+
+    fn record_as(&self, i: usize, see_bits_per_joule: f64, at_rank_iteration: bool) {
         // NaN would sort above every SEE (`total_cmp`) and stop every other fine run.
-        let rank = if see_bits_per_joule.is_nan() {
+        let see = if see_bits_per_joule.is_nan() {
             f64::NEG_INFINITY
         } else {
             see_bits_per_joule
         };
-        self.with(|see| {
-            see[i].get_or_insert(rank);
+        self.with(|ranks| {
+            ranks[i].get_or_insert(Rank {
+                see,
+                at_rank_iteration,
+            });
         });
     }
 
     /// Climb `i`'s rank, if it has one.
     pub fn rank(&self, i: usize) -> Option<f64> {
-        self.with(|see| see[i])
+        self.with(|ranks| ranks[i].map(|r| r.see))
+    }
+
+    /// Whether climb `i` was ranked at its fine run's [`RANKED_AFTER_ITERATIONS`]-th iteration.
+    pub fn ranked_at_rank_iteration(&self, i: usize) -> bool {
+        self.with(|ranks| ranks[i].is_some_and(|r| r.at_rank_iteration))
     }
 
     /// Whether a climb other than `i` ranks higher than climb `i` (or as high, and is the
     /// earlier model): then `i` cannot be the best. False while `i` is unranked.
     pub fn outranked(&self, i: usize) -> bool {
-        self.with(|see| {
-            let Some(mine) = see[i] else {
+        self.with(|ranks| {
+            let Some(mine) = ranks[i] else {
                 return false;
             };
             // `total_cmp`, as the final ranking sorts (+0 above -0).
-            see.iter().enumerate().any(|(j, s)| {
-                j != i && s.is_some_and(|s| s.total_cmp(&mine).then(i.cmp(&j)).is_gt())
+            ranks.iter().enumerate().any(|(j, r)| {
+                j != i && r.is_some_and(|r| r.see.total_cmp(&mine.see).then(i.cmp(&j)).is_gt())
             })
         })
     }
