@@ -186,18 +186,7 @@ fn run_starts(
     run_starts_on(ctx, starts, base, level, obs, true)
 }
 
-/// As [`run_starts`], one start after the other on the calling thread: a climb's thread
-/// holds one of its plan's cores (module `cores`), and the pool's threads are not its own.
-fn run_starts_in_turn(
-    ctx: &Context,
-    starts: Vec<Start>,
-    base: &algorithm::RunOptions,
-    level: &str,
-    obs: &dyn Observer,
-) -> Result<Finished, PlanError> {
-    run_starts_on(ctx, starts, base, level, obs, false)
-}
-
+/// As [`run_starts`], one start after the other on the calling thread unless `in_parallel`.
 fn run_starts_on(
     ctx: &Context,
     starts: Vec<Start>,
@@ -545,7 +534,9 @@ fn climb(
     let cctx = Context::new(coarse.scenario, coarse.mission.clone()).with_propulsion(rule(f));
     let starts = starts_with_step(&cctx, coarse.design, coarse.start_set, step, obs)?;
     let level = format!("{} s slots, {model}", coarse.scenario.slot_s);
-    let climbed = run_starts_in_turn(&cctx, starts, coarse.options, &level, obs)?;
+    // In turn: a climb's thread holds one of its plan's cores (module `cores`), and the
+    // pool's threads are not its own.
+    let climbed = run_starts_on(&cctx, starts, coarse.options, &level, obs, false)?;
     if !climbed.run.converged || coarse.restart_iterations == 0 {
         return Ok(climbed);
     }
