@@ -38,21 +38,21 @@ pub struct Leg {
 }
 
 /// Outer iterations a full cold plan is expected to cost, on the mission's grid (coarse
-/// iterations counted by their share of slots): T = 300 s measured 26.4 with a restart of 15
-/// coarse iterations (the best climb's 32 coarse iterations and 15 of its restart at a fifth
-/// of the slots, then 17 fine, while the other climb's 75 and its 10 fine ran beside them,
-/// 25), with a margin. With the restart's cap of 8 it is about 24 (the other climb's 68 coarse
-/// and 10 fine), so the margin is larger now.
-pub const COLD_EXPECTED_ITERATIONS: f64 = 35.0;
+/// iterations counted by their share of slots): the longest of the three climbs, each with
+/// its restart and its fine run (an outranked one's up to its rank). On the paper's
+/// scenario: T = 100 s about 21 (the first climb's 24 and 8 coarse iterations at a fifth of
+/// the slots, then 15 fine), T = 300 s about 33 (the two-point climb's 66 and 8, then 18),
+/// T = 450 s about 54 (its 106 and 8, then 31). With the lead's margin of 1.5 this covers
+/// all three.
+pub const COLD_EXPECTED_ITERATIONS: f64 = 40.0;
 /// Coarse-grid outer iterations of the quick plan.
 pub const QUICK_COARSE_ITERATIONS: u32 = 3;
 /// Mission-grid outer iterations after the coarse climb of the second start-up leg.
 pub const COARSE_LEG_FINE_ITERATIONS: u32 = 5;
 /// What the coarse leg is expected to cost, in outer iterations on the mission's grid: the
-/// longer of the coarse climbs with its restart and its fine iterations (T = 300 s: 60 and 15
-/// iterations of a fifth of the slots, then 5; two climbs on two cores, each finished, as
-/// both rank only at their end), 20, with a margin. With the restart's cap of 8 it is 60 and
-/// 8, then 5: about 19.
+/// longest of the coarse climbs with its restart and its fine iterations, the two-point
+/// climb's on the paper's scenario (T = 300 s: 66 and 8 iterations of a fifth of the slots,
+/// then 5, about 20; T = 450 s about 28), with the lead's margin of 1.5 on top.
 pub const COARSE_EXPECTED_ITERATIONS: f64 = 24.0;
 /// A warm leg gaining less SEE than this per outer iteration (relative, over the plan it
 /// started from) ends the sequence, at the cap or having converged: ten times the planner's
