@@ -6,10 +6,11 @@
 pub mod anytime;
 
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::Mutex;
 use std::time::Instant;
 
 use nalgebra::Vector2;
-use rayon::prelude::*;
 use thiserror::Error;
 
 use crate::model::{Plan, Scenario};
@@ -98,22 +99,51 @@ pub fn compare_scenarios(
     jobs: usize,
     on_row: &(dyn Fn(&ScenarioRow) + Sync),
 ) -> Result<Vec<ScenarioRow>, BenchError> {
-    let pool = |threads: usize| {
-        rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
+    in_jobs(files, jobs, |path| compare_one(path, on_row))
+}
+
+/// `f` of every item, at most `jobs` at a time, each on a one-thread rayon pool (a plan's
+/// climbs take as many cores as its pool has threads, module `planner::cores`); results in
+/// item order, the first error if any (no new item begins after it). Each job is a thread
+/// of its own taking the next item, not `par_iter` over a pool of `jobs` threads: a worker
+/// waiting in another pool's `install` steals more items meanwhile, and every scenario ran
+/// at once.
+fn in_jobs<T: Sync, R: Send>(
+    items: &[T],
+    jobs: usize,
+    f: impl Fn(&T) -> Result<R, BenchError> + Sync,
+) -> Result<Vec<R>, BenchError> {
+    let next = AtomicUsize::new(0);
+    let failed = AtomicBool::new(false);
+    let done: Mutex<Vec<Option<Result<R, BenchError>>>> =
+        Mutex::new(items.iter().map(|_| None).collect());
+    let job = || -> Result<(), BenchError> {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(1)
             .build()
-            .map_err(|e| BenchError::Pool(e.to_string()))
+            .map_err(|e| BenchError::Pool(e.to_string()))?;
+        while !failed.load(Ordering::Relaxed) {
+            let i = next.fetch_add(1, Ordering::Relaxed);
+            let Some(item) = items.get(i) else { break };
+            let result = pool.install(|| f(item));
+            failed.fetch_or(result.is_err(), Ordering::Relaxed);
+            done.lock().unwrap_or_else(|e| e.into_inner())[i] = Some(result);
+        }
+        Ok(())
     };
-    pool(jobs.max(1))?.install(|| {
-        files
-            .par_iter()
-            .map(|path| {
-                // A plan's climbs take as many cores as its pool has threads (module
-                // `planner::cores`): one each, so that `jobs` plans keep `jobs` cores busy.
-                pool(1)?.install(|| compare_one(path, on_row))
-            })
-            .collect()
-    })
+    std::thread::scope(|scope| {
+        let handles: Vec<_> = (0..jobs.clamp(1, items.len().max(1)))
+            .map(|_| scope.spawn(job))
+            .collect();
+        // A panic in a job is a bug: it goes on as the caller's.
+        handles
+            .into_iter()
+            .map(|h| h.join().unwrap_or_else(|p| std::panic::resume_unwind(p)))
+            .collect::<Result<Vec<()>, _>>()
+    })?;
+    let done = done.into_inner().unwrap_or_else(|e| e.into_inner());
+    // In item order: the first error, else every result (none is missing without an error).
+    done.into_iter().flatten().collect()
 }
 
 /// One row of [`compare_scenarios`].
@@ -238,4 +268,50 @@ pub fn warm_replan(
         cold_bits_per_joule: cold.evaluation.see_bits_per_joule,
         ratio: warm.evaluation.see_bits_per_joule / cold.evaluation.see_bits_per_joule,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn at_most_jobs_items_run_at_once_each_on_one_thread_in_item_order() {
+        let active = AtomicUsize::new(0);
+        let most = AtomicUsize::new(0);
+        let items: Vec<usize> = (0..12).collect();
+        let out = in_jobs(&items, 2, |&i| {
+            let now = active.fetch_add(1, Ordering::SeqCst) + 1;
+            most.fetch_max(now, Ordering::SeqCst);
+            std::thread::sleep(std::time::Duration::from_millis(5));
+            let threads = rayon::current_num_threads();
+            active.fetch_sub(1, Ordering::SeqCst);
+            Ok((i, threads))
+        })
+        .expect("no item fails");
+        assert_eq!(out, items.iter().map(|&i| (i, 1)).collect::<Vec<_>>());
+        let most = most.load(Ordering::SeqCst);
+        assert!(
+            (1..=2).contains(&most),
+            "{most} items ran at once with 2 jobs"
+        );
+    }
+
+    #[test]
+    fn the_first_error_in_item_order_is_returned_and_no_item_begins_after_it() {
+        let begun = AtomicUsize::new(0);
+        let items: Vec<usize> = (0..50).collect();
+        let out = in_jobs(&items, 1, |&i| {
+            begun.fetch_add(1, Ordering::SeqCst);
+            if i == 3 {
+                Err(BenchError::Pool(format!("item {i}")))
+            } else {
+                Ok(i)
+            }
+        });
+        match out {
+            Err(BenchError::Pool(what)) => assert_eq!(what, "item 3"),
+            other => panic!("expected item 3's error, got {other:?}"),
+        }
+        assert_eq!(begun.load(Ordering::SeqCst), 4);
+    }
 }
