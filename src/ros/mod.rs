@@ -16,6 +16,14 @@
 //!
 //! Every scenario parameter is declared on the node; a set is validated against the whole
 //! scenario before it is accepted, and a planning parameter triggers a replan.
+//!
+//! This file starts the node and runs its event loop. Beside it: [`names`] (topic names),
+//! `qos` (the topics' QoS), `publish` (engine outputs to the publishers, through
+//! [`outputs`], which the bag replay shares), [`parameters`] (the `rcl_interfaces`
+//! services), `replan_service`,
+//! `sim_clock` (`/clock` with `use_sim_time`), `solver_thread` (the solve's stop flag and
+//! priority), `state_file`, `log` (console and `/rosout`), `markers`, [`discovery`] (the
+//! ROS discovery variables) and [`type_description`].
 
 pub mod discovery;
 mod log;
@@ -23,6 +31,11 @@ mod markers;
 pub mod names;
 pub mod outputs;
 pub mod parameters;
+mod publish;
+mod qos;
+mod replan_service;
+mod sim_clock;
+mod solver_thread;
 mod state_file;
 pub mod type_description;
 
@@ -32,10 +45,10 @@ use std::time::{Duration, Instant};
 
 use futures::StreamExt;
 use nalgebra::Vector2;
-use ros2_client::qos::{Durability, History, Reliability, WhenFull};
+use ros2_client::qos::Durability;
 use ros2_client::{
     Context, ContextOptions, Message, MessageTypeName, Name, Node, NodeName, NodeOptions,
-    Publisher, QosProfile, ServiceMapping, ServiceTypeName,
+    QosProfile, ServiceMapping, ServiceTypeName,
 };
 use rustdds::DomainParticipantBuilder;
 use thiserror::Error;
@@ -44,17 +57,19 @@ use tokio::sync::mpsc;
 use crate::engine::{self, Engine, EngineConfig, Input, Level, Output, SolveRequest};
 use crate::model::Scenario;
 use crate::msgs::bounded::PoseArrayInput;
-use crate::msgs::diagnostic_msgs::DiagnosticArray;
 use crate::msgs::geometry_msgs::PointStamped;
-use crate::msgs::nav_msgs::{Odometry, Path};
+use crate::msgs::nav_msgs::Odometry;
 use crate::msgs::rosgraph_msgs::Clock;
 use crate::msgs::std_srvs::{TriggerRequest, TriggerResponse};
-use crate::msgs::visualization_msgs::MarkerArray;
 use crate::msgs::{RelayPlan, SlotSetpoint};
 use crate::params::{self, ParamValue};
 use crate::ros_args::{self, Parsed};
 use log::Logger;
-use outputs::OutMessage;
+use publish::{publish, Outputs};
+use qos::{reliable, INPUT_QOS};
+use replan_service::replan_response;
+use sim_clock::clock_in_range;
+use solver_thread::{lower_this_thread_priority, StopFlag};
 
 /// Why the node could not run.
 #[derive(Debug, Error)]
@@ -197,34 +212,10 @@ fn startup_from_args(ros: &Parsed, node_name: &str) -> Result<Startup, NodeError
     })
 }
 
-const fn reliable(durability: Durability, depth: usize) -> QosProfile {
-    QosProfile {
-        reliability: Reliability::Reliable {
-            when_full: WhenFull::DEFAULT,
-        },
-        durability,
-        history: History::KeepLast { depth },
-        ..QosProfile::subscription_default()
-    }
-}
-
-const INPUT_QOS: QosProfile = QosProfile {
-    history: History::KeepLast { depth: 10 },
-    ..QosProfile::subscription_default()
-};
-
 /// A resolved, remapped topic name as ros2-client wants it.
 fn topic_name(ros: &Parsed, name: &str) -> Result<Name, NodeError> {
     let remapped = ros.resolve_topic(name)?;
     Name::parse(&remapped).map_err(setup(format!("topic name {remapped}")))
-}
-
-struct Outputs {
-    plan: Publisher<RelayPlan>,
-    setpoint: Publisher<SlotSetpoint>,
-    path: Publisher<Path>,
-    markers: Publisher<MarkerArray>,
-    diagnostics: Publisher<DiagnosticArray>,
 }
 
 async fn run_async(ros: Parsed) -> Result<(), NodeError> {
@@ -630,121 +621,4 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
     drop(type_description_task.await);
     drop(spinner_task.await);
     Ok(())
-}
-
-/// The replan service's answer: success when a solve was requested or is queued, otherwise
-/// the reason the engine logged.
-fn replan_response(engine: &Engine, outputs: &[Output]) -> TriggerResponse {
-    let requested = outputs.iter().find_map(|o| match o {
-        Output::SolveRequested(r) => Some(r.trigger.clone()),
-        _ => None,
-    });
-    if let Some(trigger) = requested {
-        return TriggerResponse {
-            success: true,
-            message: format!("solving ({trigger})"),
-        };
-    }
-    if engine.replan_wanted() {
-        return TriggerResponse {
-            success: true,
-            message: format!(
-                "replan queued behind the running solve or the minimum interval (solver: {})",
-                engine.diagnostics().solver_status
-            ),
-        };
-    }
-    let reason = outputs
-        .iter()
-        .rev()
-        .find_map(|o| match o {
-            Output::Log(_, m) => Some(m.clone()),
-            _ => None,
-        })
-        .unwrap_or_else(|| "nothing to replan".into());
-    TriggerResponse {
-        success: false,
-        message: reason,
-    }
-}
-
-fn publish(
-    out: &Outputs,
-    engine: &Engine,
-    o: Output,
-    frame_id: &str,
-    hardware_id: &str,
-    now_s: f64,
-) {
-    let current = engine.current().map_or(0, |c| c.plan_id);
-    let by = outputs::Publisher {
-        frame_id,
-        hardware_id,
-    };
-    for m in outputs::messages(&o, current, by, now_s) {
-        // Publishing is best effort, as before: a failed write is not fatal.
-        match m {
-            OutMessage::Plan(msg) => drop(out.plan.publish(msg)),
-            OutMessage::Setpoint(msg) => drop(out.setpoint.publish(msg)),
-            OutMessage::Path(msg) => drop(out.path.publish(msg)),
-            OutMessage::Markers(msg) => drop(out.markers.publish(msg)),
-            OutMessage::Diagnostics(msg) => drop(out.diagnostics.publish(msg)),
-        }
-    }
-}
-
-/// A solve's stop flag: the planner checks it before each outer iteration.
-#[derive(Debug, Default)]
-struct StopFlag(std::sync::atomic::AtomicBool);
-
-impl crate::planner::Observer for StopFlag {
-    fn stop_requested(&self) -> bool {
-        self.0.load(std::sync::atomic::Ordering::Relaxed)
-    }
-}
-
-/// Nice value of the planner's threads: below the node's I/O, above idle work.
-const SOLVER_NICE: libc::c_int = 10;
-
-/// Lowers the calling thread's scheduling priority to [`SOLVER_NICE`] (Linux keeps a nice
-/// value per thread; elsewhere, or if refused, the thread keeps its priority).
-fn lower_this_thread_priority() {
-    #[cfg(target_os = "linux")]
-    // SAFETY: gettid and setpriority take no pointers; failure only leaves the priority.
-    unsafe {
-        let tid = libc::gettid();
-        libc::setpriority(libc::PRIO_PROCESS, tid as libc::id_t, SOLVER_NICE);
-    }
-}
-
-/// A `/clock` time, s, if a mission started at it can still stamp its last slot
-/// (`limits::MAX_TIME_S`); otherwise the message that refuses it (the clock stays where it was).
-fn clock_in_range(t_s: f64, horizon_s: f64) -> Result<f64, String> {
-    let latest = crate::model::limits::MAX_TIME_S - horizon_s;
-    if (0.0..=latest).contains(&t_s) {
-        Ok(t_s)
-    } else {
-        Err(format!(
-            "/clock rejected: {t_s} s is outside 0 to {latest} s (a mission of horizon_s = \
-             {horizon_s} s must end before builtin_interfaces/Time's last second, {} s)",
-            crate::model::limits::MAX_TIME_S
-        ))
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::clock_in_range;
-
-    #[test]
-    fn a_clock_the_mission_could_not_stamp_is_refused_with_the_range() {
-        assert_eq!(clock_in_range(1.7e9, 300.0), Ok(1.7e9));
-        let e = clock_in_range(f64::from(i32::MAX), 300.0).expect_err("too late");
-        assert!(
-            e.contains("2147483347") && e.contains("horizon_s = 300"),
-            "{e}"
-        );
-        assert!(clock_in_range(-1.0, 300.0).is_err());
-        assert!(clock_in_range(f64::NAN, 300.0).is_err());
-    }
 }
