@@ -13,7 +13,8 @@ use std::sync::Mutex;
 
 use super::cores::Held;
 use super::observe::{Observer, Progress, SolveStats, Work};
-use super::{Finished, PlanError};
+use super::starts::Finished;
+use super::PlanError;
 
 /// Fine iterations after which a climb is ranked. Over the 38 random scenarios of the first
 /// 50 that had secrecy from the double circle (`bench/scenarios`, each climb finished to the

@@ -6,12 +6,13 @@
 //! few iterations, as in a cold plan.
 
 use super::algorithm::{self, Step5};
+use super::climbs::finish_on_mission_grid;
 use super::context::{Context, Iterate};
 use super::observe::Observer;
-use super::{
-    best_of, fine_options, finish_on_mission_grid, multilevel, near_optimum, run_starts, Finished,
-    PlanError, Start, COARSE_TOLERANCE_FACTOR,
+use super::starts::{
+    best_of, fine_options, near_optimum, run_starts, Finished, Start, COARSE_TOLERANCE_FACTOR,
 };
+use super::{multilevel, PlanError};
 use crate::model::Plan;
 
 /// Coarse-grid outer iterations of the run through the coarse grid. After a 100 m
