@@ -6,8 +6,9 @@ use std::path::{Path, PathBuf};
 use nalgebra::Vector2;
 
 use super::error::BagError;
+use super::qos::Qos;
 use super::replay::{CLOCK, DESTINATION, EAVESDROPPERS, SOURCE};
-use super::writer::{BagWriter, Qos, WriterOptions};
+use super::writer::{BagWriter, WriterOptions};
 use crate::model::Scenario;
 use crate::msgs::builtin_interfaces::Time;
 use crate::msgs::geometry_msgs::{Point, PointStamped, Pose, PoseArray, Quaternion};

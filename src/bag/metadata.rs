@@ -6,7 +6,7 @@ use std::path::Path;
 use serde::{Deserialize, Serialize};
 
 use super::error::BagError;
-use super::writer::Qos;
+use super::qos::Qos;
 
 /// The file: one `rosbag2_bagfile_information` mapping.
 #[derive(Debug, Clone, Serialize, Deserialize)]

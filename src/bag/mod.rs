@@ -8,20 +8,28 @@
 //!   solves inline (so outputs never depend on wall time) and records what the node would
 //!   publish.
 //! - [`make`] writes scripted input bags (a walking eavesdropper, static positions).
+//! - Below them: [`storage`] and [`qos`] (a bag's storage plugin, a topic's QoS),
+//!   [`decompress`] (how far compressed storage may expand), [`metadata`] (`metadata.yaml`)
+//!   and [`error`].
 
+pub mod decompress;
 pub mod error;
 pub mod make;
 pub mod metadata;
+pub mod qos;
 pub mod reader;
 pub mod reader_mcap;
 pub mod reader_sqlite;
 pub mod replay;
+pub mod storage;
 pub mod writer;
 
 pub use error::BagError;
+pub use qos::Qos;
 pub use reader::{open, Bag};
 pub use replay::{replay, ReplayOptions, ReplaySummary};
-pub use writer::{BagWriter, Qos, Storage};
+pub use storage::Storage;
+pub use writer::BagWriter;
 
 /// One topic of a bag.
 #[derive(Debug, Clone, PartialEq, Eq)]

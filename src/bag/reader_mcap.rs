@@ -70,7 +70,7 @@ struct Channels {
 /// record claims before reading it: a damaged length aborted the process (found by
 /// `tests/fuzz.rs`). Here a record is never longer than the bytes present, a chunk never
 /// larger than [`MAX_CHUNK_BYTES`] nor all of them than
-/// [`super::reader::MAX_DECOMPRESSED_BYTES`], and each chunk's CRC is checked: a flipped bit
+/// [`super::decompress::MAX_DECOMPRESSED_BYTES`], and each chunk's CRC is checked: a flipped bit
 /// must not become a moved eavesdropper.
 fn read_messages(
     path: &Path,
@@ -92,7 +92,7 @@ fn read_messages(
         match record.map_err(err)? {
             Record::Chunk { header, data } => {
                 total = total.saturating_add(header.uncompressed_size);
-                let limit = super::reader::MAX_DECOMPRESSED_BYTES;
+                let limit = super::decompress::MAX_DECOMPRESSED_BYTES;
                 if total > limit {
                     return Err(BagError::OverLimit {
                         path: path.to_path_buf(),

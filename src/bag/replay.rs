@@ -21,8 +21,9 @@ use std::time::Instant;
 use nalgebra::Vector2;
 
 use super::error::{io, BagError};
+use super::qos::Qos;
 use super::reader::{open, Bag};
-use super::writer::{BagWriter, Qos, WriterOptions};
+use super::writer::{BagWriter, WriterOptions};
 use crate::engine::{self, Engine, EngineConfig, Input, Ledger, Level, Output};
 use crate::model::Scenario;
 use crate::msgs::bounded::PoseArrayInput;

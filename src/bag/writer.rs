@@ -16,29 +16,9 @@ use super::error::{io, BagError};
 use super::metadata::{self, BagInfo, FileInfo, StartingTime, TopicMetadata, TopicWithCount};
 use crate::msgs::{full_definition, type_hash, RosMessage};
 
-/// Storage plugin of a bag.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-pub enum Storage {
-    Mcap,
-    Sqlite3,
-}
-
-impl Storage {
-    /// rosbag2's `storage_identifier`.
-    pub fn identifier(self) -> &'static str {
-        match self {
-            Storage::Mcap => "mcap",
-            Storage::Sqlite3 => "sqlite3",
-        }
-    }
-
-    fn extension(self) -> &'static str {
-        match self {
-            Storage::Mcap => "mcap",
-            Storage::Sqlite3 => "db3",
-        }
-    }
-}
+// At their old paths too (`bag::writer::Qos`, `bag::writer::Storage`).
+pub use super::qos::Qos;
+pub use super::storage::Storage;
 
 /// rosbag2 compression (format zstd) of a written bag.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
@@ -59,50 +39,6 @@ pub enum ChunkCompression {
     Lz4,
     #[default]
     Zstd,
-}
-
-/// The QoS a topic was offered with (the part rosbag2 replays).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Qos {
-    pub reliable: bool,
-    pub transient_local: bool,
-    pub depth: u32,
-}
-
-impl Qos {
-    /// Reliable, transient local, depth 1: the latched plan, path and markers.
-    pub const LATCHED: Qos = Qos {
-        reliable: true,
-        transient_local: true,
-        depth: 1,
-    };
-    /// Reliable, volatile, depth 10.
-    pub const VOLATILE: Qos = Qos {
-        reliable: true,
-        transient_local: false,
-        depth: 10,
-    };
-
-    /// The one-profile YAML list rosbag2 stores (policies spelled as Jazzy does).
-    pub fn yaml(&self) -> String {
-        let infinite = "\n    sec: 9223372036\n    nsec: 854775807";
-        format!(
-            "- history: keep_last\n  depth: {}\n  reliability: {}\n  durability: {}\n  \
-             deadline:{infinite}\n  lifespan:{infinite}\n  liveliness: automatic\n  \
-             liveliness_lease_duration:{infinite}\n  avoid_ros_namespace_conventions: false\n",
-            self.depth,
-            if self.reliable {
-                "reliable"
-            } else {
-                "best_effort"
-            },
-            if self.transient_local {
-                "transient_local"
-            } else {
-                "volatile"
-            },
-        )
-    }
 }
 
 /// How to write a bag.
