@@ -10,11 +10,14 @@ use std::fs;
 use std::io::{self, Write};
 use std::path::{Path, PathBuf};
 
-use serde::{Deserialize, Deserializer, Serialize};
+use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
 use crate::model::{Evaluation, Plan, Scenario};
-use crate::plot::{self, PlotError};
+use crate::plot::{self, f64_or_nan, PlotError};
+
+// At its old path too (`output::ConvergencePoint`).
+pub use crate::plot::ConvergencePoint;
 
 /// The UAV state at t = 0: `q[0]` and `v[0]`.
 #[derive(Serialize, Deserialize, Debug, Clone, PartialEq)]
@@ -127,29 +130,6 @@ pub struct PlanReport {
     /// each start on the coarse grid, then the fine grid), in the order they finished.
     #[serde(default)]
     pub convergence: Vec<ConvergencePoint>,
-}
-
-/// One outer iteration of one planner run.
-#[derive(Serialize, Deserialize, Debug, Clone, PartialEq)]
-pub struct ConvergencePoint {
-    /// The run: start, trajectory step and grid level.
-    pub run: String,
-    /// Slots of the run's grid.
-    pub slots: usize,
-    /// Outer iteration (0: the initial point).
-    pub iteration: u32,
-    /// SEE of the run's best valid iterate after it, bit/J, on the run's grid.
-    #[serde(deserialize_with = "f64_or_nan")]
-    pub see_bits_per_joule: f64,
-    /// Wall time since planning started, s.
-    #[serde(deserialize_with = "f64_or_nan")]
-    pub elapsed_s: f64,
-}
-
-/// serde_json writes a non-finite f64 (e.g. the infinite propulsion power of a stalled
-/// slot) as `null`; read it back as NaN so the report of an invalid plan still parses.
-fn f64_or_nan<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
-    Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::NAN))
 }
 
 /// Builds the report of `plan` and its evaluation `eval` (which must be `evaluate(s, plan)`).

@@ -7,17 +7,20 @@
 //!
 //! Non-finite values (from an invalid plan) are skipped, never plotted, so a broken plan
 //! still gives a readable figure instead of an error.
+//!
+//! [`ConvergencePoint`], what [`convergence_svg`] draws, lives here (with the reading of a
+//! `null` as NaN that the report's JSON shares) rather than in the report ([`crate::output`])
+//! that carries it: the report writes these figures, so they cannot depend on it.
 
 use std::ops::Range;
 
 use nalgebra::Vector2;
 use plotters::coord::{CoordTranslate, Shift};
 use plotters::prelude::*;
-use serde::{Deserialize, Serialize};
+use serde::{Deserialize, Deserializer, Serialize};
 use thiserror::Error;
 
 use crate::model::{Evaluation, Plan, Scenario};
-use crate::output::ConvergencePoint;
 
 /// A figure could not be drawn.
 #[derive(Debug, Error)]
@@ -41,6 +44,29 @@ pub struct SweepRow {
     pub source_power_avg_dbm: f64,
     /// (design name, SEE in kbit/J), e.g. ("proposed", 15.1).
     pub series: Vec<(String, f64)>,
+}
+
+/// One outer iteration of one planner run.
+#[derive(Serialize, Deserialize, Debug, Clone, PartialEq)]
+pub struct ConvergencePoint {
+    /// The run: start, trajectory step and grid level.
+    pub run: String,
+    /// Slots of the run's grid.
+    pub slots: usize,
+    /// Outer iteration (0: the initial point).
+    pub iteration: u32,
+    /// SEE of the run's best valid iterate after it, bit/J, on the run's grid.
+    #[serde(deserialize_with = "f64_or_nan")]
+    pub see_bits_per_joule: f64,
+    /// Wall time since planning started, s.
+    #[serde(deserialize_with = "f64_or_nan")]
+    pub elapsed_s: f64,
+}
+
+/// serde_json writes a non-finite f64 (e.g. the infinite propulsion power of a stalled
+/// slot) as `null`; read it back as NaN so the report of an invalid plan still parses.
+pub(crate) fn f64_or_nan<'de, D: Deserializer<'de>>(d: D) -> Result<f64, D::Error> {
+    Ok(Option::<f64>::deserialize(d)?.unwrap_or(f64::NAN))
 }
 
 /// Colour of slots spent receiving from S.
