@@ -59,26 +59,29 @@
 //!
 //! # The module's files
 //!
-//! `args.rs` holds what a command line gives (the [`Parsed`] arguments, remaps, overrides and
-//! levels), `parse.rs` splits a command line, `rules.rs` is rcl's lexer for remapping and
-//! parameter rules, `names.rs` validates, expands and remaps names (and reads
-//! `ROS_DOMAIN_ID`), `error.rs` says why an argument was refused.
+//! `args.rs` holds what a command line gives (the [`Parsed`] arguments and log levels),
+//! `rule.rs` one rule of it (a parameter override or a remap), `parse.rs` splits a command
+//! line, `rules.rs` is rcl's lexer for remapping and parameter rules and their parsers,
+//! `names.rs` validates, expands and remaps names (and reads `ROS_DOMAIN_ID`), `error.rs`
+//! says why an argument was refused.
 
 mod args;
 mod error;
 mod names;
 mod parse;
+mod rule;
 mod rules;
 #[cfg(test)]
 mod tests;
 
-pub use args::{LogLevel, ParamOverride, Parsed, Remap, RemapKind, RemapScope};
+pub use args::{LogLevel, Parsed};
 pub use error::RosArgsError;
 pub use names::{
     apply_remaps, domain_id_from_env, remapped_namespace, remapped_node_name, resolve_topic,
     validate_namespace, validate_node_name,
 };
 pub use parse::parse;
+pub use rule::{ParamOverride, Remap, RemapKind, RemapScope};
 
 /// The argument that starts a section of ROS arguments.
 pub const ROS_ARGS_FLAG: &str = "--ros-args";

@@ -1,8 +1,8 @@
 //! Node names, namespaces and topic names: validation, expansion (`rcl_expand_topic_name`),
 //! remapping (`rcl_remap_topic_name`), and `ROS_DOMAIN_ID`.
 
-use super::args::{Remap, RemapKind};
 use super::error::RosArgsError;
+use super::rule::{Remap, RemapKind};
 use super::{
     MAX_DOMAIN_ID, NAMESPACE_MAX_LENGTH, NODE_NAME_MAX_LENGTH, ROOT_NAMESPACE,
     TOPIC_NAME_MAX_LENGTH,

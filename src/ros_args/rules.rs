@@ -1,8 +1,9 @@
-//! rcl's lexer for remapping and parameter rules, and the two rule parsers built on it.
+//! rcl's lexer for remapping and parameter rules, and the two rule parsers built on it (with
+//! [`Remap::parse`] and [`ParamOverride::parse`], their faces on the types).
 
-use super::args::{ParamOverride, Remap, RemapKind, RemapScope};
 use super::error::{error_reason, invalid_value, RosArgsError};
 use super::names::{validate_namespace, validate_node_name};
+use super::rule::{ParamOverride, Remap, RemapKind, RemapScope};
 use super::ROOT_NAMESPACE;
 use crate::params::parse_param_value;
 
@@ -350,4 +351,18 @@ pub(super) fn parse_param_rule(
         value_text: value_text.to_owned(),
         files_before,
     })
+}
+
+impl ParamOverride {
+    /// Parse the rule that follows `-p` (`[node:]name:=value`).
+    pub fn parse(rule: &str) -> Result<Self, RosArgsError> {
+        parse_param_rule("-p", rule, 0)
+    }
+}
+
+impl Remap {
+    /// Parse the rule that follows `-r` (`[node:]from:=to`, `__node:=name`, `__ns:=/ns`).
+    pub fn parse(rule: &str) -> Result<Self, RosArgsError> {
+        parse_remap_rule("-r", rule)
+    }
 }
