@@ -20,7 +20,7 @@
 //! This file starts the node and runs its event loop. Beside it: [`names`] (topic names),
 //! `qos` (the topics' QoS), `publish` (engine outputs to the publishers, through
 //! [`outputs`], which the bag replay shares), [`parameters`] (the `rcl_interfaces`
-//! services), `replan_service`,
+//! services), [`reference`] (the parameter table of docs/node.md), `replan_service`,
 //! `sim_clock` (`/clock` with `use_sim_time`), `solver_thread` (the solve's stop flag and
 //! priority), `state_file`, `log` (console and `/rosout`), `markers`, [`discovery`] (the
 //! ROS discovery variables) and [`type_description`].
@@ -33,6 +33,7 @@ pub mod outputs;
 pub mod parameters;
 mod publish;
 mod qos;
+pub mod reference;
 mod replan_service;
 mod sim_clock;
 mod solver_thread;

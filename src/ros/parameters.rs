@@ -33,6 +33,12 @@ use crate::params::{self, Bounds, ParamValue, STATE_FILE};
 /// The one node parameter that is not part of the scenario.
 pub const USE_SIM_TIME: &str = "use_sim_time";
 
+/// The start of a mission parameter's `additional_constraints`.
+pub const MISSION_FIXED: &str = "fixed while a mission flies; ";
+
+/// The end of every scenario parameter's `additional_constraints`.
+pub const WHOLE_SCENARIO: &str = "; every set is validated with the whole scenario";
+
 /// `rcl_interfaces/msg/ParameterType` of "not set".
 const NOT_SET: u8 = ParameterType::NotSet as u8;
 
@@ -197,7 +203,7 @@ pub fn descriptor(store: &Store, name: &str) -> raw::ParameterDescriptor {
         return d;
     }
     if MISSION_PARAMETERS.contains(&name) {
-        d.additional_constraints = "fixed while a mission flies; ".into();
+        d.additional_constraints = MISSION_FIXED.into();
     }
     if let Some(info) = params::PARAMETERS.iter().find(|p| p.name == name) {
         d.description = if info.unit.is_empty() {
@@ -226,9 +232,11 @@ pub fn descriptor(store: &Store, name: &str) -> raw::ParameterDescriptor {
         }
         Bounds::FiniteOrInfinity => "finite, or .inf for no cap".to_string(),
         Bounds::NonEmpty => "not empty".to_string(),
+        // A bool has no range (the fallback rule is the numbers' one).
+        Bounds::Finite if matches!(value, ParamValue::Bool(_)) => "true or false".to_string(),
         Bounds::Finite => "finite".to_string(),
     };
-    constraints.push_str("; every set is validated with the whole scenario");
+    constraints.push_str(WHOLE_SCENARIO);
     d.additional_constraints.push_str(&constraints);
     d
 }
