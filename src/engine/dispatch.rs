@@ -2,8 +2,9 @@
 //! dispatches each input, then ticks: a setpoint as each slot begins, a staged plan taking
 //! over at its slot, slots missed between ticks counted as flown, a clock gone back.
 
+use super::solves::MAX_LEAD_SLOTS;
 use super::triggers::{finite, too_many_eavesdroppers};
-use super::{ActivePlan, Engine, Input, Level, Output, Setpoint, MAX_LEAD_SLOTS};
+use super::{ActivePlan, Engine, Input, Level, Output, Setpoint};
 use crate::model::limits::{MAX_COORDINATE_M, ODOMETRY_SPEED_FACTOR};
 use crate::planner::Mission;
 

@@ -1,13 +1,15 @@
 //! What asks for a replan and what comes of the asking: position inputs that moved,
 //! parameter sets (with the fallback where a lowered limit breaks the plan in force), the
-//! replan service, refused inputs; then the request itself, at most one in flight and at
-//! most one new sequence per `min_replan_interval_s`, a newer trigger stopping a refining leg.
+//! replan service (a new mission once one is complete), refused inputs; then the request, at
+//! most one in flight and one new sequence per `min_replan_interval_s`, a newer trigger
+//! stopping a refining leg.
 
 use nalgebra::Vector2;
 
 use super::{
     fallback, mission_parameter_refusal, remaining_average_w, ActivePlan, Engine, EngineConfig,
-    Leg, LegKind, Level, Output, Rejection, SolveRequest, MISSION_PARAMETERS, NODE_PARAMETERS,
+    Ledger, Leg, LegKind, Level, Output, Rejection, SolveRequest, MISSION_PARAMETERS,
+    NODE_PARAMETERS,
 };
 use crate::model::limits::{MAX_COORDINATE_M, MAX_EAVESDROPPERS};
 use crate::model::scenario::w_to_dbm;
@@ -419,6 +421,51 @@ impl Engine {
             Level::Info,
             format!("planning the start-up mission again ({})", req.trigger),
         ));
+        out.push(Output::SolveRequested(req));
+    }
+
+    pub(super) fn new_mission(&mut self, now_s: f64, out: &mut Vec<Output>) {
+        if self.in_flight.is_some() {
+            out.push(Output::Log(
+                Level::Warn,
+                "new mission refused: a solve is in flight".into(),
+            ));
+            return;
+        }
+        let here = self
+            .odometry
+            .map(|(p, _)| p)
+            .or_else(|| {
+                self.current
+                    .as_ref()
+                    .and_then(|c| c.plan.position_m.last().copied())
+            })
+            .unwrap_or(self.wanted.start_xy_m);
+        let mut s = self.wanted.clone();
+        s.start_xy_m = here;
+        if let Err(e) = crate::params::validate_scenario(&s) {
+            out.push(Output::Log(
+                Level::Error,
+                format!("new mission refused: {e}"),
+            ));
+            return;
+        }
+        self.wanted = s.clone();
+        self.mission_slots = s.slots() as u32;
+        self.mission_start_s = None;
+        self.current = None;
+        self.staged = None;
+        self.complete = false;
+        self.diag.mission_complete = false;
+        self.last_setpoint_slot = 0;
+        self.clock_back_logged = None;
+        self.final_velocity = None;
+        self.diag.flown = Ledger::default();
+        self.pending_trigger = None;
+        self.next_leg = None;
+        let mission = Mission::from_scenario(&s);
+        let leg = self.first_leg("service: new mission".into(), true, self.wanted.slot_s);
+        let req = self.request(now_s, s, mission, None, 1, leg);
         out.push(Output::SolveRequested(req));
     }
 }
