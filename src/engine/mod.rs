@@ -18,6 +18,13 @@
 //!   [`fallback`] in its place from the next slot boundary, then replans from it.
 //! - After the last slot the mission is complete and no setpoint is sent; the replan service
 //!   then starts a new mission of `horizon_s` from where the UAV is.
+//!
+//! Files: `mod.rs` the [`Engine`] struct, its construction and accessors; `types.rs` the
+//! public types and [`solve`]; `dispatch.rs` [`Engine::handle`] and the slot ticks;
+//! `triggers.rs` what asks for a replan, and the request; `solves.rs` what a finished solve
+//! becomes and the next leg's pace, lead and anchor; [`leg`] the anytime legs; [`fallback`]
+//! the safe plan; `ledger.rs` the flown mission's account; `clock.rs` slot arithmetic;
+//! `throttle.rs` throttled log lines; [`state`] the mission state a door saves.
 
 mod clock;
 mod dispatch;
