@@ -11,11 +11,6 @@ const MAX_LINES: usize = 700;
 /// Files allowed over [`MAX_LINES`], with why (paths from the crate's root).
 const LONG_FILES: &[(&str, &str)] = &[
     ("src/cli.rs", "being split"),
-    ("src/engine/mod.rs", "being split"),
-    (
-        "src/ros/mod.rs",
-        "750 lines; src/ros/ is outside this branch's files",
-    ),
 ];
 
 fn src_dir() -> PathBuf {
