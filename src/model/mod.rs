@@ -7,6 +7,7 @@ pub mod evaluate;
 pub mod limits;
 pub mod plan;
 pub mod scenario;
+mod tolerance;
 pub mod validate;
 
 pub use evaluate::{evaluate, Evaluation, SlotFigures};

@@ -9,7 +9,7 @@
 use nalgebra::Vector2;
 use serde::{Deserialize, Serialize};
 
-use super::validate::{velocity_given, within_limit};
+use super::tolerance::{velocity_given, within_limit};
 use super::Scenario;
 
 /// Trajectory and radio resources for N slots.

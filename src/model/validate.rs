@@ -3,30 +3,14 @@
 use std::fmt;
 
 use super::evaluate::evaluate;
+use super::tolerance::TOL_REL;
+pub(crate) use super::tolerance::{velocity_given, within_limit};
 use super::{Plan, Scenario};
 
 /// Absolute tolerance on positions, m, and velocities, m/s, for equality constraints.
 const TOL_STATE: f64 = 1e-3;
-/// Relative tolerance on inequality limits (speed, acceleration, power budgets).
-const TOL_REL: f64 = 1e-6;
 /// Tolerance on information causality, bit (well below one bit over a whole mission).
 const TOL_BITS: f64 = 1e-3;
-
-/// Whether a norm `x` keeps to its `limit` up to the tolerance on inequality limits.
-pub(crate) fn within_limit(x: f64, limit: f64) -> bool {
-    x <= limit * (1.0 + TOL_REL) + 1e-9
-}
-
-/// Whether velocity `i` of an `n`-slot plan is given, not planned: a replan's boundary
-/// states v\[0\] and v\[N\] when it must end at `velocity_final`. The speed limit does not
-/// bind them (see `validate_with`).
-pub(crate) fn velocity_given(
-    velocity_final: Option<nalgebra::Vector2<f64>>,
-    i: usize,
-    n: usize,
-) -> bool {
-    velocity_final.is_some() && (i == 0 || i == n)
-}
 
 /// One violated constraint of (P1).
 #[derive(Debug, Clone, PartialEq)]
