@@ -7,13 +7,12 @@ use std::time::Instant;
 use clap::{Args, Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
 use serde::Serialize;
-use thiserror::Error;
 
 use crate::model::{validate::validate, Scenario};
-use crate::output::{human_summary, plan_report, write_outputs, OutputError};
-use crate::params::{load_scenario, set_parameter, to_yaml, ParamValue, ParamsError};
+use crate::output::{human_summary, plan_report, write_outputs};
+use crate::params::{load_scenario, set_parameter, to_yaml, ParamValue};
 use crate::planner::observe::{Subproblem, Work};
-use crate::planner::{plan_mission_observed, Design, Mission, PlanError, PlanOutcome};
+use crate::planner::{plan_mission_observed, Design, Mission, PlanOutcome};
 use crate::plot::{power_sweep_svg, SweepRow};
 use crate::profile::{work_name, Profile, WorkTotals};
 
@@ -45,6 +44,10 @@ macro_rules! out {
         }
     }};
 }
+
+mod error;
+
+pub use error::CliError;
 
 /// The paper's Table (NOTES.md): T, proposed, DCF/wo, SF/w in kbit/J.
 pub const PAPER_TABLE: [(f64, f64, f64, f64); 8] = [
@@ -243,30 +246,6 @@ struct BenchArgs {
     /// moved 100 m at 60 s (measured solve times on a simulated mission clock).
     #[arg(long)]
     anytime: bool,
-}
-
-/// Errors of the command line.
-#[derive(Debug, Error)]
-pub enum CliError {
-    #[error(transparent)]
-    Params(#[from] ParamsError),
-    #[error("planning {design} for T = {horizon_s} s: {source}")]
-    Plan {
-        design: Design,
-        horizon_s: f64,
-        #[source]
-        source: PlanError,
-    },
-    #[error(transparent)]
-    Output(#[from] OutputError),
-    #[error("{path}: {source}")]
-    Io {
-        path: PathBuf,
-        #[source]
-        source: std::io::Error,
-    },
-    #[error("{0}")]
-    Other(String),
 }
 
 /// Runs the command line; errors are printed with their causes.
