@@ -1,11 +1,10 @@
-//! Subcommands of the `relay_planner` binary.
+//! Subcommands of the `relay_planner` binary: the clap tree and the dispatch here, each
+//! family of subcommands in a child (plan, paper: table and sweep-power, bench, bag: replay
+//! and make-bag).
 
-use std::path::PathBuf;
+use clap::{Parser, Subcommand};
 
-use clap::{Args, Parser, Subcommand};
-
-use crate::model::Scenario;
-use crate::params::{load_scenario, to_yaml};
+use crate::params::to_yaml;
 
 /// `println!` for command output: a closed stdout (e.g. `| head`) ends the program quietly
 /// instead of panicking.
@@ -36,6 +35,7 @@ macro_rules! out {
     }};
 }
 
+mod bag;
 mod bench;
 mod error;
 mod paper;
@@ -73,66 +73,9 @@ enum Command {
     Params(ScenarioArgs),
     /// Replay a rosbag2 bag (MCAP or SQLite3) through the planner; write what the node
     /// would publish to an MCAP bag.
-    Replay(ReplayArgs),
+    Replay(bag::ReplayArgs),
     /// Write a scripted input bag (e.g. a walking eavesdropper) for demos and tests.
-    MakeBag(MakeBagArgs),
-}
-
-#[derive(Debug, Args)]
-struct ReplayArgs {
-    /// Input bag: a folder with metadata.yaml, or a single .mcap or .db3 file.
-    input: PathBuf,
-    /// Output bag folder (must not exist; written as OUT.partial, then renamed).
-    #[arg(long, short, value_name = "OUT")]
-    output: Option<PathBuf>,
-    /// ROS 2 parameter file (default: the paper's scenario).
-    #[arg(long, value_name = "FILE")]
-    params: Option<PathBuf>,
-    /// Map bag topic names onto the node's: FROM:=TO (repeatable).
-    #[arg(long, value_name = "FROM:=TO", num_args = 1..)]
-    topics_remap: Vec<String>,
-    /// Also write every output message as JSON to FILE.
-    #[arg(long, value_name = "FILE")]
-    dump_json: Option<PathBuf>,
-    /// Print the planner's info lines too.
-    #[arg(long)]
-    verbose: bool,
-}
-
-#[derive(Debug, Args)]
-struct MakeBagArgs {
-    /// Output bag folder (must not exist).
-    output: PathBuf,
-    /// Storage of the bag.
-    #[arg(long, value_enum, default_value = "mcap")]
-    storage: crate::bag::writer::Storage,
-    /// What the bag scripts.
-    #[arg(long, value_enum, default_value = "walking-eavesdropper")]
-    scenario: crate::bag::make::ScriptKind,
-    /// ROS 2 parameter file giving S, D and the eavesdroppers' start (default: the paper's).
-    #[arg(long, value_name = "FILE")]
-    params: Option<PathBuf>,
-    /// Bag length, s.
-    #[arg(long, default_value_t = 20.0)]
-    duration_s: f64,
-    /// Position messages per second per topic.
-    #[arg(long, default_value_t = 1.0)]
-    rate_hz: f64,
-    /// /clock messages per second (0: none; log time is the clock).
-    #[arg(long, default_value_t = 10.0)]
-    clock_hz: f64,
-    /// Walking speed of the eavesdroppers, m/s.
-    #[arg(long, default_value_t = 5.0)]
-    speed_mps: f64,
-    /// Bag time of the first message, s.
-    #[arg(long, default_value_t = 1000.0)]
-    start_time_s: f64,
-    /// rosbag2 zstd compression.
-    #[arg(long, value_enum, default_value = "none")]
-    compression: crate::bag::writer::Compression,
-    /// MCAP chunk compression.
-    #[arg(long, value_enum, default_value = "zstd")]
-    chunk_compression: crate::bag::writer::ChunkCompression,
+    MakeBag(bag::MakeBagArgs),
 }
 
 /// Runs the command line; errors are printed with their causes.
@@ -183,70 +126,11 @@ fn run(command: Command) -> Result<(), CliError> {
         Command::Table(a) => paper::cmd_table(a),
         Command::SweepPower(a) => paper::cmd_sweep(a),
         Command::Bench(a) => bench::cmd_bench(a),
-        Command::Replay(a) => cmd_replay(a),
-        Command::MakeBag(a) => cmd_make_bag(a),
+        Command::Replay(a) => bag::cmd_replay(a),
+        Command::MakeBag(a) => bag::cmd_make_bag(a),
         Command::Params(a) => {
             out!("{}", to_yaml(&scenario(&a)?, crate::params::NODE_NAME));
             Ok(())
         }
     }
-}
-
-fn bag_error(e: crate::bag::BagError) -> CliError {
-    CliError::Other(e.to_string())
-}
-
-fn cmd_replay(a: ReplayArgs) -> Result<(), CliError> {
-    let scenario = match &a.params {
-        Some(p) => load_scenario(p)?,
-        None => Scenario::paper(),
-    };
-    let remaps = a
-        .topics_remap
-        .iter()
-        .map(|r| crate::bag::replay::parse_remap(r))
-        .collect::<Result<Vec<_>, _>>()
-        .map_err(bag_error)?;
-    let output = a.output.clone().unwrap_or_else(|| {
-        let name = a.input.file_stem().unwrap_or_default().to_string_lossy();
-        a.input.with_file_name(format!("{name}_replay"))
-    });
-    crate::interrupt::install();
-    let summary = crate::bag::replay(&crate::bag::ReplayOptions {
-        input: a.input,
-        output,
-        scenario,
-        remaps,
-        dump_json: a.dump_json,
-        verbose: a.verbose,
-    })
-    .map_err(bag_error)?;
-    for (topic, n) in &summary.skipped {
-        eprintln!("warning: skipped unknown topic {topic} ({n} messages)");
-    }
-    eprintln!("{summary}");
-    Ok(())
-}
-
-fn cmd_make_bag(a: MakeBagArgs) -> Result<(), CliError> {
-    let scenario = match &a.params {
-        Some(p) => load_scenario(p)?,
-        None => Scenario::paper(),
-    };
-    let mut o = crate::bag::make::MakeOptions::new(&a.output, scenario);
-    o.writer = crate::bag::writer::WriterOptions {
-        storage: a.storage,
-        compression: a.compression,
-        chunk_compression: a.chunk_compression,
-    };
-    o.kind = a.scenario;
-    o.duration_s = a.duration_s;
-    o.rate_hz = a.rate_hz;
-    o.clock_hz = a.clock_hz;
-    o.speed_mps = a.speed_mps;
-    o.start_time_s = a.start_time_s;
-    crate::interrupt::install();
-    let n = crate::bag::make::make_bag(&o).map_err(bag_error)?;
-    eprintln!("wrote {} ({n} messages)", a.output.display());
-    Ok(())
 }
