@@ -1,10 +1,8 @@
 //! Subcommands of the `relay_planner` binary: the clap tree and the dispatch here, each
-//! family of subcommands in a child (plan, paper: table and sweep-power, bench, bag: replay
-//! and make-bag).
+//! family of subcommands in a child (plan, paper: table and sweep-power, bench, params, bag:
+//! replay and make-bag).
 
 use clap::{Parser, Subcommand};
-
-use crate::params::to_yaml;
 
 /// `println!` for command output: a closed stdout (e.g. `| head`) ends the program quietly
 /// instead of panicking.
@@ -39,11 +37,11 @@ mod bag;
 mod bench;
 mod error;
 mod paper;
+mod params;
 mod plan;
 
 pub use error::CliError;
 pub use paper::PAPER_TABLE;
-use plan::{scenario, ScenarioArgs};
 
 #[derive(Debug, Parser)]
 #[command(
@@ -69,8 +67,9 @@ enum Command {
     SweepPower(paper::SweepArgs),
     /// Median wall times of cold plans and of the three subproblem solves (release build).
     Bench(bench::BenchArgs),
-    /// Print the effective parameters as a ROS 2 parameter file.
-    Params(ScenarioArgs),
+    /// Print the effective parameters as a ROS 2 parameter file (or, with --reference, the
+    /// node's parameter table).
+    Params(params::ParamsArgs),
     /// Replay a rosbag2 bag (MCAP or SQLite3) through the planner; write what the node
     /// would publish to an MCAP bag.
     Replay(bag::ReplayArgs),
@@ -128,9 +127,6 @@ fn run(command: Command) -> Result<(), CliError> {
         Command::Bench(a) => bench::cmd_bench(a),
         Command::Replay(a) => bag::cmd_replay(a),
         Command::MakeBag(a) => bag::cmd_make_bag(a),
-        Command::Params(a) => {
-            out!("{}", to_yaml(&scenario(&a)?, crate::params::NODE_NAME));
-            Ok(())
-        }
+        Command::Params(a) => params::cmd_params(a),
     }
 }
