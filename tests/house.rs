@@ -9,7 +9,7 @@ use std::path::{Path, PathBuf};
 const MAX_LINES: usize = 700;
 
 /// Files allowed over [`MAX_LINES`], with why (paths from the crate's root).
-const LONG_FILES: &[(&str, &str)] = &[("src/cli.rs", "being split")];
+const LONG_FILES: &[(&str, &str)] = &[];
 
 fn src_dir() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("src")
