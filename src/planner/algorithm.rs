@@ -121,7 +121,7 @@ pub struct Solvers {
 /// afterwards, so early steps need little accuracy.
 pub const GAP_TOL_START: f64 = 1e-4;
 /// Tightest gap tolerance: reached before convergence is declared.
-const GAP_TOL_END: f64 = 1e-8;
+pub(super) const GAP_TOL_END: f64 = 1e-8;
 
 /// Iterative-refinement tolerances of the solves that refine (`RunOptions::kkt_refinement`,
 /// the schedule LP always): Clarabel's defaults (1e-13, 1e-12) spend more time refining than
@@ -523,7 +523,6 @@ pub fn run(
 mod tests {
     use super::*;
     use crate::planner::context::Trajectory;
-    use crate::planner::observe::Silent;
     use nalgebra::Vector2;
 
     fn iterate(x: f64, lambda: f64) -> Iterate {
@@ -537,24 +536,6 @@ mod tests {
             ps_w: vec![x; 2],
             pr_w: vec![x; 2],
             lambda: vec![lambda; 2],
-        }
-    }
-
-    /// Counts the power solves of each outer iteration.
-    struct PowerSolves(std::sync::Mutex<(usize, Vec<usize>)>);
-
-    impl Observer for PowerSolves {
-        fn begin(&self, work: Work) {
-            if work == Work::Step(Subproblem::Power) {
-                self.0.lock().unwrap().0 += 1;
-            }
-        }
-        fn progress(&self, p: &Progress<'_>) {
-            let mut counts = self.0.lock().unwrap();
-            if p.iteration > 0 {
-                let n = std::mem::take(&mut counts.0);
-                counts.1.push(n);
-            }
         }
     }
 
@@ -591,68 +572,6 @@ mod tests {
         assert_eq!(joint(&at_gap), (false, 1e-10, FEAS_TOL));
         let lp = at_gap.schedule.settings();
         assert_eq!((lp.refinement, lp.tol_feas), (true, FEAS_TOL));
-    }
-
-    #[test]
-    fn a_run_of_one_power_step_converges_only_on_a_stall_with_two() {
-        use crate::model::Scenario;
-        use crate::planner::{mission::Mission, starts_with_step, Design, StartSet};
-        // A short mission (60 slots, 1.2 km apart), as in the planner's integration tests.
-        let mut s = Scenario::paper();
-        s.horizon_s = 60.0;
-        s.start_xy_m = Vector2::new(-600.0, -200.0);
-        s.final_xy_m = Vector2::new(600.0, -200.0);
-        s.source_xy_m = Vector2::new(-500.0, 0.0);
-        s.destination_xy_m = Vector2::new(500.0, 0.0);
-        s.eavesdroppers_xy_m = vec![Vector2::new(200.0, -200.0)];
-        let ctx = Context::new(&s, Mission::from_scenario(&s));
-        let start = starts_with_step(
-            &ctx,
-            Design::Proposed,
-            StartSet::Usual,
-            Step5::Joint,
-            &Silent,
-        )
-        .expect("a start")
-        .remove(0)
-        .iterate;
-        let opts = RunOptions {
-            blocks: Blocks {
-                schedule: true,
-                power: true,
-                trajectory: true,
-            },
-            step: Step5::Joint,
-            max_iterations: 500,
-            tolerance: 1e-5,
-            // At the tightest gap from the start: the first stall would end the run, were it
-            // not for the power steps.
-            gap_start: GAP_TOL_END,
-            power_steps: 1,
-            power_steps_to_converge: POWER_STEPS,
-            cones: Cones::Symmetric,
-            momentum_across_schedules: true,
-            kkt_refinement: false,
-            residuals_at_gap: true,
-            name: "test".into(),
-        };
-        let counter = PowerSolves(std::sync::Mutex::new((0, Vec::new())));
-        let r = run(&ctx, start, &opts, &counter).expect("a run");
-        assert!(r.converged, "{:?}", r.history);
-        let solves = counter.0.into_inner().unwrap().1;
-        // One power step per power block (two blocks when a new schedule is rejected) up to
-        // the first stall, two after it: the run does not end there.
-        let h = &r.history;
-        let first_stall = (1..h.len())
-            .find(|&k| (h[k] - h[k - 1]) / h[k - 1].abs() < opts.tolerance)
-            .expect("a stall");
-        assert!(first_stall < h.len() - 1, "the first stall ended the run");
-        assert!(solves[..first_stall].iter().all(|&n| n <= 2), "{solves:?}");
-        assert!(solves[..first_stall].contains(&1), "{solves:?}");
-        assert!(
-            solves[first_stall..].iter().all(|&n| n == 2 || n == 4),
-            "{solves:?}, first stall {first_stall}"
-        );
     }
 
     #[test]

@@ -74,10 +74,6 @@ pub use ranking::RANKED_AFTER_ITERATIONS;
 use crate::conic::ConicError;
 use crate::model::{Evaluation, Plan};
 
-// Where the algorithm's tests take their start from, as a plan does.
-#[cfg(test)]
-use starts::{starts_with_step, StartSet};
-
 /// Which design to plan.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Design {
