@@ -20,7 +20,7 @@
 //! This file starts the node and runs its event loop. Beside it: [`names`] (topic names),
 //! `qos` (the topics' QoS), `publish` (engine outputs to the publishers, through
 //! [`outputs`], which the bag replay shares), [`parameters`] (the `rcl_interfaces`
-//! services), [`reference`] (the parameter table of docs/node.md), `replan_service`,
+//! services), [`mod@reference`] (the parameter table of docs/node.md), `replan_service`,
 //! `sim_clock` (`/clock` with `use_sim_time`), `solver_thread` (the solve's stop flag and
 //! priority), `state_file`, `log` (console and `/rosout`), `markers`, [`discovery`] (the
 //! ROS discovery variables) and [`type_description`].
