@@ -1,8 +1,12 @@
 //! relay_planner: secrecy-energy-efficient planning for a UAV relay.
 //!
-//! Rooms (see `docs/DESIGN.md`): [`model`] is the physics and the independent judge,
-//! [`conic`] a small modelling layer over Clarabel, [`planner`] the paper's Algorithm 1,
-//! [`params`] the ROS 2 parameter files, [`output`] and [`plot`] the CLI's artefacts.
+//! Rooms (`docs/DESIGN.md`), dependencies pointing down: the pure core, [`model`] (the
+//! physics and the independent judge), [`conic`] (a small modelling layer over Clarabel),
+//! [`planner`] (the paper's Algorithm 1 and the default design, `docs/planner.md`) and
+//! [`params`] (the parameters); above it [`engine`], the pure replanning state machine; on
+//! top the doors: [`ros`] (the node) with [`ros_args`] and [`msgs`] (the wire types),
+//! [`bag`] (rosbag2 replay), [`cli`] (the subcommands) with [`bench`], [`output`], [`plot`]
+//! and [`profile`].
 
 // Slot loops index several per-slot arrays (positions, powers, lambda) by the paper's slot
 // index, as its equations do; an iterator over one of them would hide that.

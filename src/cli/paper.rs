@@ -13,7 +13,8 @@ use crate::params::{set_parameter, ParamValue};
 use crate::planner::Design;
 use crate::plot::{power_sweep_svg, SweepRow};
 
-/// The paper's Table (NOTES.md): T, proposed, DCF/wo, SF/w in kbit/J.
+/// The paper's Table (docs/planner.md, "The paper's scenario"): T, proposed, DCF/wo, SF/w in
+/// kbit/J.
 pub const PAPER_TABLE: [(f64, f64, f64, f64); 8] = [
     (100.0, 12.27, 5.52, 3.87),
     (150.0, 12.79, 8.07, 2.60),

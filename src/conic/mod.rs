@@ -6,7 +6,7 @@
 //! pattern and updates its data in place when the pattern repeats. Nothing else in the crate
 //! touches Clarabel's matrices.
 //!
-//! Cone conventions are Clarabel's (NOTES.md):
+//! Cone conventions are Clarabel's (docs/planner.md, conic forms):
 //! `K_exp = closure{(x, y, z) : y > 0, y exp(x / y) <= z}`,
 //! `K_pow(a) = {(x, y, z) : x^a y^(1-a) >= |z|, x, y >= 0}`.
 

@@ -105,7 +105,8 @@ impl Model {
     }
 
     /// Rotated cone `2 x y >= ||z||^2`, `x, y >= 0`, as the ordinary second-order cone
-    /// `||(sqrt(2) z, x - y)|| <= x + y` (Clarabel has no rotated cone type, NOTES.md).
+    /// `||(sqrt(2) z, x - y)|| <= x + y` (Clarabel has no rotated cone type; docs/planner.md,
+    /// conic forms).
     pub fn rsoc(&mut self, x: impl Into<Affine>, y: impl Into<Affine>, z: Vec<Affine>) {
         let (x, y) = (x.into(), y.into());
         let mut rest: Vec<Affine> = z

@@ -4,7 +4,8 @@ use nalgebra::Vector2;
 
 use super::Scenario;
 
-/// Squared UAV-to-ground distance ||q - w||^2 + H^2 (eq. distance_s2x, NOTES 1), m^2.
+/// Squared UAV-to-ground distance ||q - w||^2 + H^2 (eq. distance_s2x; docs/planner.md,
+/// correction 1), m^2.
 pub fn squared_distance_m2(q: &Vector2<f64>, w: &Vector2<f64>, altitude_m: f64) -> f64 {
     (q - w).norm_squared() + altitude_m * altitude_m
 }
@@ -37,7 +38,7 @@ pub struct LinkRates {
 }
 
 /// The four link rates at position `q` with powers `ps`, `pr`; several eavesdroppers are
-/// taken by the worst case (NOTES, "several eavesdroppers").
+/// taken by the worst case (docs/planner.md, "Several eavesdroppers").
 pub fn link_rates(s: &Scenario, q: &Vector2<f64>, ps_w: f64, pr_w: f64) -> LinkRates {
     let sr = air_rate(s, ps_w, q, &s.source_xy_m);
     let rd = air_rate(s, pr_w, q, &s.destination_xy_m);

@@ -1,7 +1,8 @@
 //! A plan: trajectory, powers and schedule for every slot.
 //!
-//! Index convention (NOTES 7): the state q\[n\], v\[n\] is kept for n = 0..=N, the acceleration
-//! a\[n\] for n = 0..N-1. Slot n (1..=N) is the interval from (n-1) dt to n dt: the UAV goes
+//! Index convention (docs/planner.md, correction 7): the state q\[n\], v\[n\] is kept for
+//! n = 0..=N, the acceleration a\[n\] for n = 0..N-1. Slot n (1..=N) is the interval from
+//! (n-1) dt to n dt: the UAV goes
 //! from (q[n-1], v[n-1]) to (q\[n\], v\[n\]) under a[n-1], communicates at q\[n\] (eqs. sr_rate to
 //! re_rate) and spends propulsion power c1 |v[n-1]|^3 + c2 / |v[n-1]| (1 + |a[n-1]|^2 / g^2)
 //! (eq. UAV_propulsion; with v\[0\] = v\[N\] the speed terms sum as in the paper).

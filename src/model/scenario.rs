@@ -99,7 +99,7 @@ pub fn db_to_linear(db: f64) -> f64 {
 }
 
 impl Scenario {
-    /// The paper's Section IV scenario (NOTES.md), T = 300 s.
+    /// The paper's Section IV scenario (docs/planner.md, "The paper's scenario"), T = 300 s.
     pub fn paper() -> Self {
         Scenario {
             horizon_s: 300.0,
@@ -172,7 +172,8 @@ impl Scenario {
         self.relay_power_peak_dbm.map_or(f64::INFINITY, dbm_to_w)
     }
 
-    /// h_SE / sigma^2 for eavesdropper `k` with zeta = 1 (eq. se_gain, NOTES 6), per W.
+    /// h_SE / sigma^2 for eavesdropper `k` with zeta = 1 (eq. se_gain; docs/planner.md,
+    /// correction 6), per W.
     pub fn source_eavesdropper_snr_per_w(&self, k: usize) -> f64 {
         let d = (self.source_xy_m - self.eavesdroppers_xy_m[k]).norm();
         // An eavesdropper on top of the source: clamp to 1 m, the reference distance, so the

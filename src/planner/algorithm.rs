@@ -323,7 +323,7 @@ fn accept_best(
 
 /// The two ways to attach a new trajectory's powers, both repaired: relay powers lowered so
 /// the true UAV -> D rate equals the rate the step reserved (causality-safe by construction),
-/// and the step's powers kept where causality allows (NOTES, pitfalls).
+/// and the step's powers kept where causality allows (docs/planner.md, pitfalls).
 fn reattach(ctx: &Context, moved: Iterate, rd_floor: &[f64], obs: &dyn Observer) -> Vec<Iterate> {
     obs.begin(Work::Evaluation);
     let mut capped = moved.clone();

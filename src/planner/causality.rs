@@ -1,4 +1,4 @@
-//! Information causality in banded relay-buffer form (NOTES.md), shared by every subproblem:
+//! Information causality in banded relay-buffer form (docs/planner.md), shared by every subproblem:
 //! with b[n] the secure bits received and not yet forwarded,
 //! forwarded[n] <= b[n-1] and b[n] = b[n-1] + received[n] - forwarded[n],
 //! which is eq. casual_constraint with O(N) nonzeros instead of a dense lower triangle.

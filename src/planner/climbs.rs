@@ -16,7 +16,7 @@ use crate::model::Scenario;
 
 /// Outer iterations of the paper's trajectory step (P1.3.2) before the joint step takes over,
 /// in the coarse model that starts with it: long enough to settle in the basin the paper's
-/// step leads to (`docs/DESIGN.md`, multilevel start).
+/// step leads to (`docs/planner.md`, multilevel start).
 const PAPER_FIRST_ITERATIONS: u32 = 40;
 
 /// The coarse models a multilevel plan explores, each climbing on its own thread while a
@@ -31,7 +31,7 @@ const PAPER_FIRST_ITERATIONS: u32 = 40;
 /// 21.58). It is second in the list so that on two cores it climbs beside the first, not
 /// after both. With `multi_start`, the option that trades time for quality, a fourth sums
 /// propulsion over the fine slots (exact energy, lossless transfer; its coarse iterations
-/// cost about twice the others'). `docs/DESIGN.md`, multilevel start.
+/// cost about twice the others'). `docs/planner.md`, multilevel start.
 const COARSE_MODELS: [CoarseModel; 4] = [
     (
         "coarse energy",
@@ -82,7 +82,7 @@ pub(super) fn multilevel_plan(
     };
     // A converged plan's fine runs keep the joint step's momentum across the schedule LP's
     // changes on the fine grid (T = 450 s: 166 outer iterations instead of 185). Warm
-    // replans, the anytime legs and the coarse runs drop it (`docs/DESIGN.md`, momentum).
+    // replans, the anytime legs and the coarse runs drop it (`docs/planner.md`, momentum).
     let fbase = algorithm::RunOptions {
         momentum_across_schedules: base.step == Step5::Joint,
         ..fine_options(base)
@@ -212,7 +212,7 @@ struct Coarse<'a> {
 /// once from its trajectory with even powers, and the better kept. It gains most in its first
 /// few (T = 300 s: 16.48 kbit/J after 8, 16.51 after 15), and the mission's grid finishes the
 /// job: with 8 instead of 15 the paper's scenario planned within 0.15 %, 10-27 % faster at
-/// T = 100 and 300 s (`docs/DESIGN.md`, multilevel start). The anytime coarse leg's restart
+/// T = 100 and 300 s (`docs/planner.md`, multilevel start). The anytime coarse leg's restart
 /// takes the same cap.
 pub const RESTART_ITERATIONS: u32 = 8;
 

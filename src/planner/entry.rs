@@ -176,7 +176,7 @@ pub fn plan_mission_capped(
                 ..base.clone()
             };
             // Its fine run drops the momentum at a new schedule, as the warm legs after it do
-            // (`docs/DESIGN.md`, momentum).
+            // (`docs/planner.md`, momentum).
             let fbase = algorithm::RunOptions {
                 max_iterations: fine_iterations.min(s.max_iterations),
                 ..fine_options(&base)

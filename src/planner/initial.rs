@@ -1,6 +1,7 @@
-//! Initial trajectories: straight flight, the double circle (Section III-D, NOTES 8) and the
-//! flight towards the ground nodes (the second start where the double circle has no
-//! secrecy), made kinematically feasible by projection onto the motion constraints.
+//! Initial trajectories: straight flight, the double circle (Section III-D; docs/planner.md,
+//! correction 8) and the flight towards the ground nodes (the second start where the double
+//! circle has no secrecy), made kinematically feasible by projection onto the motion
+//! constraints.
 
 use std::f64::consts::PI;
 

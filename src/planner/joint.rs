@@ -61,8 +61,8 @@ pub fn step(
         let (qx, qy) = (kin.qx[j], kin.qy[j]);
         let (psm, prm) = (cur.ps_w[i] / u.source_w, cur.pr_w[i] / u.relay_w);
         // Only the links the schedule uses enter the problem: an idle link's variables would
-        // have no objective pressure and leave cones without interior (NOTES, pitfalls). The
-        // pattern changes only when the schedule does.
+        // have no objective pressure and leave cones without interior (docs/planner.md,
+        // pitfalls). The pattern changes only when the schedule does.
         let mut forwarded = Affine::zero();
         let mut received = Affine::zero();
         let mut sv_out = None;

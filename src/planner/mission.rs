@@ -38,7 +38,7 @@ impl Mission {
     }
 }
 
-/// Units the subproblems are written in (NOTES, "Numerics").
+/// Units the subproblems are written in (docs/planner.md, "Numerics").
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Units {
     /// Length unit, m (squared distances in LENGTH^2).

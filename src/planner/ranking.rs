@@ -20,7 +20,7 @@ use super::PlanError;
 /// 50 that had secrecy from the double circle (`bench/scenarios`, each climb finished to the
 /// end), the SEE after 7 to 12 iterations ordered their finished plans as their final SEE
 /// does; after 5, 6 or 15 and more it missed one or two, and the coarse SEE two
-/// (`docs/DESIGN.md`, multilevel start).
+/// (`docs/planner.md`, multilevel start).
 pub const RANKED_AFTER_ITERATIONS: u32 = 10;
 
 /// Each climb's rank (`NEG_INFINITY` for a failed climb or fine run), by model index.

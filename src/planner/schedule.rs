@@ -42,7 +42,7 @@ pub fn solve(solver: &mut Solver, ctx: &Context, links: &Links) -> Result<Vec<f6
 const SNAP_SUBSLOTS: f64 = 1e-3;
 
 /// The paper's sub-slot rounding with `subslots` (eta) sub-slots per slot, rounding the
-/// receive share up: forwarding less can never break causality (NOTES, pitfalls).
+/// receive share up: forwarding less can never break causality (docs/planner.md, pitfalls).
 pub fn round(lambda: &[f64], subslots: u32) -> Vec<f64> {
     let eta = subslots.max(1) as f64;
     lambda

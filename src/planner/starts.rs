@@ -132,7 +132,7 @@ const FINE_GAP_START: f64 = 1e-6;
 /// cost 9-20 % of the time. But one power step can leave a run at a stall where it still
 /// climbs with two (T = 450 s: at 16.05 kbit/J, then on to 16.20), so from its first stall
 /// the run takes [`algorithm::POWER_STEPS`] and converges only on a stall with them
-/// (`docs/DESIGN.md`, multilevel start).
+/// (`docs/planner.md`, multilevel start).
 const FINE_POWER_STEPS: usize = 1;
 
 /// Cones of the fine run's joint step. Near an optimum the second-order form's shorter
@@ -145,7 +145,7 @@ const FINE_CONES: Cones = Cones::Symmetric;
 /// The outer iteration of a run that starts near an optimum (a multilevel fine run, a warm
 /// replan) with the joint step: one power step until the run first stalls, then two, the
 /// joint step in second-order cones, and solves that stop at residuals of their gap
-/// tolerance (`docs/DESIGN.md`, solver accuracy). Plain Algorithm 1 keeps its own.
+/// tolerance (`docs/planner.md`, solver accuracy). Plain Algorithm 1 keeps its own.
 pub(super) fn near_optimum(base: &algorithm::RunOptions) -> algorithm::RunOptions {
     if base.step != Step5::Joint {
         return base.clone();
@@ -222,7 +222,7 @@ pub(super) fn run_options(s: &Scenario, design: Design) -> algorithm::RunOptions
         power_steps_to_converge: algorithm::POWER_STEPS,
         cones: Cones::Exact,
         momentum_across_schedules: false,
-        // The default design's solves skip Clarabel's iterative refinement (`docs/DESIGN.md`,
+        // The default design's solves skip Clarabel's iterative refinement (`docs/planner.md`,
         // solver accuracy); plain Algorithm 1 and the fixed-trajectory designs, the baselines
         // it is measured against, keep it.
         kkt_refinement: !(design == Design::Proposed && s.joint_step),

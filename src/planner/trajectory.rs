@@ -1,6 +1,6 @@
 //! (P1.3.2): the trajectory for a fixed schedule and powers, one Dinkelbach step of the SCA
 //! surrogate. Every non-convex term is replaced by the paper's bound (eqs. re_lb, v_lb,
-//! rd_lb, sr_lb); the rest is exact in conic form (NOTES.md):
+//! rd_lb, sr_lb); the rest is exact in conic form (docs/planner.md, conic forms):
 //! - u >= ||q - w||^2 + H^2 as rotated second-order cones,
 //! - w >= log2(1 + c / u_re) by three exponential cones,
 //! - c1 ||v||^3 by a second-order and a power cone, c2 / tau and ||a||^2 / tau by rotated

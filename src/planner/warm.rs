@@ -1,5 +1,5 @@
 //! Warm replans: from the plan being flown, on the mission's grid and, beside it, through
-//! the coarse grid (`docs/DESIGN.md`, warm replans).
+//! the coarse grid (`docs/planner.md`, warm replans).
 //!
 //! On the mission's grid the plan moves slowly away from where it was optimal, the SCA
 //! bounds being tight only near it; on the coarse grid the same climb moves whole turns in a
@@ -24,10 +24,10 @@ const COARSE_ITERATIONS: u32 = 10;
 /// The name of the warm run (the coarse one adds its grid to it).
 const NAME: &str = "warm (current plan)";
 
-/// A warm replan from `p` (of SEE `p_see_bits_per_joule`), within `base.max_iterations` on the mission's grid: the warm run
-/// there and, beside it on another thread, the same plan carried to the coarse grid
-/// ([`multilevel::restrict`]) for [`COARSE_ITERATIONS`], brought back and finished with what
-/// is left of the cap (coarse iterations counted by their share of slots). The better is
+/// A warm replan from `p` (of SEE `p_see_bits_per_joule`), within `base.max_iterations` on
+/// the mission's grid: the warm run there and, beside it on another thread, the same plan
+/// carried to the coarse grid ([`multilevel::restrict`]) for [`COARSE_ITERATIONS`], brought
+/// back and finished with what is left of the cap (coarse iterations counted by their share of slots). The better is
 /// kept (ties to the warm run), and the coarse run only if it ends at or above `p`: it
 /// starts below it, and a plan worse than the one in force is no replan. Only with the joint
 /// step, a coarse grid that divides the mission and a cap that leaves the coarse run at
