@@ -5,8 +5,8 @@
 //! [`planner`] (the paper's Algorithm 1 and the default design, `docs/planner.md`) and
 //! [`params`] (the parameters); above it [`engine`], the pure replanning state machine; on
 //! top the doors: [`ros`] (the node) with [`ros_args`] and [`msgs`] (the wire types),
-//! [`bag`] (rosbag2 replay), [`cli`] (the subcommands) with [`bench`], [`output`], [`plot`]
-//! and [`profile`].
+//! [`bag`] (rosbag2 replay), [`cli`] (the subcommands) with [`bench`](mod@bench),
+//! [`output`], [`plot`] and [`profile`].
 
 // Slot loops index several per-slot arrays (positions, powers, lambda) by the paper's slot
 // index, as its equations do; an iterator over one of them would hide that.
