@@ -224,8 +224,6 @@ fn bench_scaling(slots: &[f64], fixed_horizon_s: f64) -> Result<(), CliError> {
     Ok(())
 }
 
-/// A warm replan at T = 300 s after the eavesdropper moves 100 m, against a cold plan of
-/// the same remaining mission.
 /// The anytime curve (module `bench::anytime`), and the same mission planned once per
 /// trigger (`anytime: false`) for comparison.
 fn bench_anytime() {
@@ -277,6 +275,8 @@ fn bench_anytime() {
     );
 }
 
+/// A warm replan at T = 300 s after the eavesdropper moves 100 m, against a cold plan of
+/// the same remaining mission.
 fn bench_replan(iterations: Option<u32>) -> Result<(), CliError> {
     let s = Scenario::paper();
     let cap = iterations.unwrap_or(s.replan_max_iterations).max(1);
