@@ -3,7 +3,7 @@
 //! SQLite3) and the node's mission state file. Each target starts from the seed corpus in `tests/fuzz/corpus/` (regenerated
 //! by `cargo test --release --test fuzz -- --ignored write_corpus`), applies random byte
 //! mutations, and requires a value or a clear error: never a panic, and nothing accepted
-//! that breaks the rules. The `--ros-args` parser has its own in `tests/ros_args.rs`.
+//! that breaks the rules. The `--ros-args` parser has its own in `tests/ros_args/`.
 //!
 //! The case count is bounded for CI; `FUZZ_CASES=100000 cargo test --release --test fuzz`
 //! runs longer. A crash found becomes a regression test below (`regressions`).
