@@ -1,10 +1,11 @@
-//! The rule of no source file over 700 lines but the few allowed below, with why.
+//! The rule of no source file over 700 lines but the few allowed below, with why: the
+//! library's and the binary's under `src/`, and the tests' under `tests/`.
 
 use std::fs;
 
 use crate::files::{root, rust_files, src_dir};
 
-/// The most lines a source file may have.
+/// The most lines a source file (of `src/` or `tests/`) may have.
 const MAX_LINES: usize = 700;
 
 /// Files allowed over [`MAX_LINES`], with why (paths from the crate's root).
@@ -14,7 +15,12 @@ const LONG_FILES: &[(&str, &str)] = &[];
 fn no_source_file_over_700_lines() {
     let root = root();
     let mut long = Vec::new();
-    for file in rust_files(&src_dir()) {
+    let mut files = rust_files(&src_dir());
+    let tests = root.join("tests");
+    if tests.is_dir() {
+        files.extend(rust_files(&tests));
+    }
+    for file in files {
         let lines = fs::read_to_string(&file)
             .expect("a source file")
             .lines()
