@@ -4,7 +4,7 @@
 //!   [`builtin_interfaces`], [`std_msgs`], [`geometry_msgs`], [`nav_msgs`], [`sensor_msgs`],
 //!   [`visualization_msgs`], [`diagnostic_msgs`], [`rosgraph_msgs`], [`std_srvs`] and
 //!   [`rcl_interfaces`]. Every struct lists its fields in the `.msg` order with the `.msg`
-//!   names: CDR is positional, so the order *is* the wire layout (`tests/msgs.rs` checks it
+//!   names: CDR is positional, so the order *is* the wire layout (`tests/msgs/` checks it
 //!   against the definitions).
 //! - [`RosMessage`] gives each type its ROS name (`pkg/msg/Type`) and `.msg` text;
 //!   [`full_definition`] builds the rosbag2 / MCAP `ros2msg` schema.

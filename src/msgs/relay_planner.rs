@@ -1,7 +1,7 @@
 //! Our interfaces, `relay_planner/msg/SlotSetpoint` and `relay_planner/msg/RelayPlan`.
 //!
 //! `msg/*.msg` is the single source of truth: the texts are included from there and
-//! `tests/msgs.rs` checks these structs against them field for field.
+//! `tests/msgs/` checks these structs against them field for field.
 
 use serde::{Deserialize, Serialize};
 
