@@ -10,7 +10,7 @@ use std::sync::{Arc, Mutex};
 use super::parameters::{descriptor, Store, MISSION_FIXED, USE_SIM_TIME, WHOLE_SCENARIO};
 use crate::engine::{MISSION_PARAMETERS, NODE_PARAMETERS};
 use crate::model::Scenario;
-use crate::params::{self, ParamValue, STATE_FILE};
+use crate::params::{self, STATE_FILE};
 
 /// When a valid set of `name` takes effect on a running node.
 fn applies(name: &str) -> &'static str {
@@ -22,20 +22,6 @@ fn applies(name: &str) -> &'static str {
         "at once"
     } else {
         "replan"
-    }
-}
-
-/// The ROS 2 type of a value, as `ros2 param describe` names it.
-fn type_name(v: &ParamValue) -> &'static str {
-    match v {
-        ParamValue::Bool(_) => "bool",
-        ParamValue::Integer(_) => "integer",
-        ParamValue::Double(_) => "double",
-        ParamValue::String(_) => "string",
-        ParamValue::BoolArray(_) => "bool array",
-        ParamValue::IntegerArray(_) => "integer array",
-        ParamValue::DoubleArray(_) => "double array",
-        ParamValue::StringArray(_) => "string array",
     }
 }
 
@@ -65,7 +51,7 @@ pub fn parameter_reference() -> String {
         let _ = writeln!(
             out,
             "| `{name}` | {} | {unit} | `{value}` | {constraints} | {} | {meaning} |",
-            type_name(&value),
+            value.type_name(),
             applies(&name),
         );
     }
