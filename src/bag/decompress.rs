@@ -1,35 +1,64 @@
-//! How far a bag's compressed storage may expand in memory, and a zstd-compressed file
-//! decompressed within that bound; apart from the reader so that the MCAP reader, which
-//! bounds its chunks by the same limit, need not depend on it.
+//! A zstd-compressed storage file (rosbag2's `compression_mode: file`) decompressed as a
+//! stream, within [`MAX_DECOMPRESSED_BYTES`]: read through (MCAP) or written to a temporary
+//! file (SQLite3), never held in memory whole.
 
+use std::fs::File;
+use std::io::{self, BufReader, Read};
 use std::path::Path;
 
-use super::error::BagError;
+use super::error::{io, BagError};
 
-/// Largest storage file a zstd-compressed bag may expand to, bytes (4 GiB): the replay holds
-/// a file in memory, and a small file can claim to expand to far more than the machine has.
-pub const MAX_DECOMPRESSED_BYTES: u64 = 4 << 30;
+pub use super::limits::MAX_DECOMPRESSED_BYTES;
 
-/// `bytes` (a zstd frame) decompressed, refused once past [`MAX_DECOMPRESSED_BYTES`].
-pub(super) fn decompress_bounded(file: &Path, bytes: &[u8]) -> Result<Vec<u8>, BagError> {
-    use std::io::Read;
-    let failed = |source| BagError::Decompress {
-        path: file.to_path_buf(),
-        what: "the file".into(),
-        source,
-    };
-    let decoder = zstd::stream::read::Decoder::new(bytes).map_err(failed)?;
-    let mut out = Vec::new();
-    decoder
-        .take(MAX_DECOMPRESSED_BYTES + 1)
-        .read_to_end(&mut out)
-        .map_err(failed)?;
-    if out.len() as u64 > MAX_DECOMPRESSED_BYTES {
+/// The decompressed stream of the zstd file `file`, at most one byte past the limit:
+/// [`check_expanded`] tells afterwards whether it went past.
+pub(super) fn open_zstd(file: &Path) -> Result<Counted<impl Read>, BagError> {
+    let f = File::open(file).map_err(io(file))?;
+    let decoder =
+        zstd::stream::read::Decoder::with_buffer(BufReader::new(f)).map_err(|source| {
+            BagError::Decompress {
+                path: file.to_path_buf(),
+                what: "the file".into(),
+                source,
+            }
+        })?;
+    Ok(Counted {
+        inner: decoder.take(MAX_DECOMPRESSED_BYTES + 1),
+        bytes: 0,
+    })
+}
+
+/// A reader that counts what it gave.
+pub(super) struct Counted<R> {
+    inner: R,
+    pub bytes: u64,
+}
+
+impl<R: Read> Read for Counted<R> {
+    fn read(&mut self, buf: &mut [u8]) -> io::Result<usize> {
+        let n = self.inner.read(buf)?;
+        self.bytes += n as u64;
+        Ok(n)
+    }
+}
+
+/// Refuses a stream that gave more than [`MAX_DECOMPRESSED_BYTES`].
+pub(super) fn check_expanded(file: &Path, bytes: u64) -> Result<(), BagError> {
+    if bytes > MAX_DECOMPRESSED_BYTES {
         return Err(BagError::OverLimit {
             path: file.to_path_buf(),
             what: "the zstd-compressed file expands beyond the decompressed size limit".into(),
             limit: format!("{MAX_DECOMPRESSED_BYTES} bytes"),
         });
     }
-    Ok(out)
+    Ok(())
+}
+
+/// An I/O error of the decompressed stream, as the decompression failure it is.
+pub(super) fn failed(file: &Path) -> impl FnOnce(io::Error) -> BagError + '_ {
+    move |source| BagError::Decompress {
+        path: file.to_path_buf(),
+        what: "the file".into(),
+        source,
+    }
 }

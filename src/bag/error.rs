@@ -32,6 +32,14 @@ pub enum BagError {
         what: String,
         limit: String,
     },
+    #[error("{path}: topic {topic}: message {index}: {what} (limit {limit} bytes)")]
+    MessageOverLimit {
+        path: PathBuf,
+        topic: String,
+        index: usize,
+        what: String,
+        limit: u64,
+    },
     #[error("{path}: not a readable MCAP file: {source}")]
     Mcap {
         path: PathBuf,

@@ -9,11 +9,13 @@
 //!   publish.
 //! - [`make`] writes scripted input bags (a walking eavesdropper, static positions).
 //! - Below them: [`storage`] and [`qos`] (a bag's storage plugin, a topic's QoS),
-//!   [`decompress`] (how far compressed storage may expand), [`metadata`] (`metadata.yaml`)
+//!   [`limits`] (how much memory a read may take), [`decompress`] (a zstd file as a
+//!   bounded stream), `sink` (what a read keeps), [`metadata`] (`metadata.yaml`)
 //!   and [`error`].
 
 pub mod decompress;
 pub mod error;
+pub mod limits;
 pub mod make;
 pub mod metadata;
 pub mod qos;
@@ -21,12 +23,13 @@ pub mod reader;
 pub mod reader_mcap;
 pub mod reader_sqlite;
 pub mod replay;
+mod sink;
 pub mod storage;
 pub mod writer;
 
 pub use error::BagError;
 pub use qos::Qos;
-pub use reader::{open, Bag};
+pub use reader::{open, open_topics, Bag};
 pub use replay::{replay, ReplayOptions, ReplaySummary};
 pub use storage::Storage;
 pub use writer::BagWriter;

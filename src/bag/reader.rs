@@ -1,15 +1,20 @@
-//! Opening a bag: a folder with `metadata.yaml` (or just storage files), or one file.
+//! Opening a bag: a folder with `metadata.yaml` (or just storage files), or one file; its
+//! storage files streamed into a [`Sink`], which keeps the topics asked for.
 
 use std::path::{Path, PathBuf};
 
-use super::decompress::decompress_bounded;
+use std::collections::BTreeMap;
+use std::io::{Read, Write};
+
+use super::decompress::{check_expanded, failed, open_zstd};
 use super::error::{io, BagError};
 use super::metadata;
+use super::sink::{Keep, Sink};
 use super::storage::Storage;
 use super::{reader_mcap, reader_sqlite, RawMessage, TopicInfo};
 
 // At its old path too (`bag::reader::MAX_DECOMPRESSED_BYTES`).
-pub use super::decompress::MAX_DECOMPRESSED_BYTES;
+pub use super::limits::MAX_DECOMPRESSED_BYTES;
 
 /// A bag read into memory, messages in log-time order (stable: ties keep storage order).
 #[derive(Debug, Clone)]
@@ -17,7 +22,10 @@ pub struct Bag {
     pub path: PathBuf,
     pub storage: Storage,
     pub topics: Vec<TopicInfo>,
+    /// The messages kept (all, or those of the topics asked for).
     pub messages: Vec<RawMessage>,
+    /// How many messages each topic not kept holds (their data was not read).
+    pub skipped: BTreeMap<String, u64>,
 }
 
 impl Bag {
@@ -59,8 +67,14 @@ fn storage_of(path: &Path) -> Result<Storage, BagError> {
     }
 }
 
-/// Opens and reads a bag.
+/// Opens and reads a bag, every topic's messages kept (within [`super::limits`]).
 pub fn open(input: &Path) -> Result<Bag, BagError> {
+    open_topics(input, &|_| true)
+}
+
+/// Opens a bag and reads the messages of the topics `keep` accepts; the others are
+/// counted in [`Bag::skipped`], their data neither read nor decompressed.
+pub fn open_topics(input: &Path, keep: Keep) -> Result<Bag, BagError> {
     if !input.exists() {
         return Err(BagError::NotFound {
             path: input.to_path_buf(),
@@ -146,71 +160,89 @@ pub fn open(input: &Path) -> Result<Bag, BagError> {
             Compression::None,
         )
     };
-    let mut topics: Vec<TopicInfo> = Vec::new();
-    let mut messages = Vec::new();
+    let mut sink = Sink::new(keep, compression == Compression::Message);
     for file in &files {
         if !file.exists() {
             return Err(BagError::NotFound { path: file.clone() });
         }
-        let (t, mut m) = read_file(file, storage, compression)?;
-        for topic in t {
-            if !topics.iter().any(|x| x.name == topic.name) {
-                topics.push(topic);
-            }
-        }
-        if compression == Compression::Message {
-            for msg in &mut m {
-                msg.data = zstd::decode_all(msg.data.as_slice()).map_err(|source| {
-                    BagError::Decompress {
-                        path: file.clone(),
-                        what: format!("a message on {} at {} ns", msg.topic, msg.log_time_ns),
-                        source,
-                    }
-                })?;
-            }
-        }
-        messages.append(&mut m);
+        read_file(file, storage, compression, &mut sink)?;
     }
+    let mut messages = sink.messages;
     messages.sort_by_key(|m| m.log_time_ns);
     Ok(Bag {
         path: input.to_path_buf(),
         storage,
-        topics,
+        topics: sink.topics,
         messages,
+        skipped: sink.skipped,
     })
 }
+
+/// What every SQLite3 database file starts with.
+const SQLITE_MAGIC: &[u8] = b"SQLite format 3\0";
 
 fn read_file(
     file: &Path,
     storage: Storage,
     compression: Compression,
-) -> Result<(Vec<TopicInfo>, Vec<RawMessage>), BagError> {
-    let mut bytes = std::fs::read(file).map_err(io(file))?;
-    if compression == Compression::File {
-        bytes = decompress_bounded(file, &bytes)?;
-    }
+    sink: &mut Sink,
+) -> Result<(), BagError> {
     match storage {
-        Storage::Mcap => reader_mcap::read(file, &bytes),
+        Storage::Mcap if compression == Compression::File => {
+            let mut stream = open_zstd(file)?;
+            // A fault of the stream is the decompression's, not the MCAP reader's.
+            let result = reader_mcap::read(file, &mut stream, sink).map_err(|e| match e {
+                BagError::Io { source, .. } => failed(file)(source),
+                other => other,
+            });
+            check_expanded(file, stream.bytes)?;
+            result
+        }
+        Storage::Mcap => {
+            let f = std::fs::File::open(file).map_err(io(file))?;
+            reader_mcap::read(file, &mut std::io::BufReader::new(f), sink)
+        }
         Storage::Sqlite3 if compression == Compression::File => {
             // SQLite reads files: decompress beside the system's temporary files.
-            static NEXT: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
-            let n = NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-            let tmp = std::env::temp_dir().join(format!(
-                "relay_planner-{}-{n}-{}.db3",
-                std::process::id(),
-                file.file_name().and_then(|n| n.to_str()).unwrap_or("bag")
-            ));
-            std::fs::write(&tmp, &bytes).map_err(io(&tmp))?;
-            let result = reader_sqlite::read(&tmp).map_err(|e| match e {
+            let tmp = tempfile::Builder::new()
+                .prefix("relay_planner-")
+                .suffix(".db3")
+                .tempfile()
+                .map_err(io(std::env::temp_dir()))?;
+            let mut stream = open_zstd(file)?;
+            // Zeros or noise are refused at once, not after gigabytes were written.
+            let mut head = Vec::with_capacity(SQLITE_MAGIC.len());
+            (&mut stream)
+                .take(SQLITE_MAGIC.len() as u64)
+                .read_to_end(&mut head)
+                .map_err(failed(file))?;
+            if head != SQLITE_MAGIC {
+                return Err(BagError::Corrupt {
+                    path: file.to_path_buf(),
+                    what: "it decompresses to something that is not an SQLite3 database".into(),
+                });
+            }
+            tmp.as_file().write_all(&head).map_err(io(tmp.path()))?;
+            let copied = std::io::copy(&mut stream, &mut tmp.as_file()).map_err(|e| {
+                if stream.bytes > 0 && e.kind() != std::io::ErrorKind::InvalidData {
+                    BagError::Io {
+                        path: tmp.path().to_path_buf(),
+                        source: e,
+                    }
+                } else {
+                    failed(file)(e)
+                }
+            });
+            check_expanded(file, stream.bytes)?;
+            copied?;
+            reader_sqlite::read(tmp.path(), sink).map_err(|e| match e {
                 BagError::Sqlite { source, .. } => BagError::Sqlite {
                     path: file.to_path_buf(),
                     source,
                 },
                 other => other,
-            });
-            let _ = std::fs::remove_file(&tmp);
-            result
+            })
         }
-        Storage::Sqlite3 => reader_sqlite::read(file),
+        Storage::Sqlite3 => reader_sqlite::read(file, sink),
     }
 }

@@ -1,150 +1,168 @@
-//! MCAP storage (Jazzy's default): channels are topics, the schema name is the type.
+//! MCAP storage (Jazzy's default): channels are topics, the schema name is the type. The
+//! file is streamed one record at a time (at most [`MAX_RECORD_BYTES`]), never held whole.
 
 use std::collections::HashMap;
+use std::io::Read;
 use std::path::Path;
 
 use mcap::records::Record;
+use mcap::sans_io::linear_reader::{LinearReadEvent, LinearReader, LinearReaderOptions};
 
-use super::error::BagError;
-use super::{RawMessage, TopicInfo};
+use super::error::{io, BagError};
+use super::limits::MAX_RECORD_BYTES;
+use super::sink::Sink;
+use super::TopicInfo;
 
-/// The topics and messages of an MCAP file held in `bytes` (chunks lz4, zstd or plain).
-pub fn read(path: &Path, bytes: &[u8]) -> Result<(Vec<TopicInfo>, Vec<RawMessage>), BagError> {
-    let mut topics: Vec<TopicInfo> = Vec::new();
-    // Channels without messages are only in the summary (when there is one).
-    let summary = mcap::Summary::read(bytes).ok().flatten();
-    if let Some(summary) = &summary {
-        let mut channels: Vec<_> = summary.channels.values().collect();
-        channels.sort_by_key(|c| c.id);
-        for c in channels {
-            let type_name = c.schema.as_ref().map(|s| s.name.as_str());
-            add_topic(&mut topics, &c.topic, type_name, &c.message_encoding);
-        }
+/// Largest uncompressed size one chunk may claim, bytes: a larger claim is a damaged or
+/// hostile file (rosbag2 writes chunks of about 768 KiB).
+pub const MAX_CHUNK_BYTES: u64 = MAX_RECORD_BYTES;
+
+/// Bytes asked of the file at a time.
+const READ_BYTES: usize = 1 << 20;
+
+/// The topics and messages of the MCAP file `path`, read from `input` (chunks lz4, zstd or
+/// plain) into `sink`.
+pub(super) fn read(path: &Path, input: &mut dyn Read, sink: &mut Sink) -> Result<(), BagError> {
+    let mut state = State::default();
+    read_records(path, input, sink, &mut state)?;
+    // Channels without messages are only in the summary: topics in channel-id order, as
+    // the summary lists them.
+    state.channels_seen.sort_by_key(|(id, _)| *id);
+    for (_, topic) in state.channels_seen.drain(..) {
+        sink.add_topic(topic);
     }
-    let mut messages = Vec::new();
-    read_messages(path, bytes, &mut topics, &mut messages)?;
     // The summary's count, when there is one, is what the file holds: fewer read means
     // records were skipped (a chunk whose sizes lie, say).
-    if let Some(stats) = summary.as_ref().and_then(|s| s.stats.as_ref()) {
-        if stats.message_count != messages.len() as u64 {
+    if let Some(count) = state.statistics_count {
+        if count != state.messages {
             return Err(BagError::Corrupt {
                 path: path.to_path_buf(),
                 what: format!(
-                    "{} messages read, but the file's statistics record {}: part of the file \
-                     was skipped",
-                    messages.len(),
-                    stats.message_count
+                    "{} messages read, but the file's statistics record {count}: part of the \
+                     file was skipped",
+                    state.messages
                 ),
             });
-        }
-    }
-    Ok((topics, messages))
-}
-
-/// The topic `name` into `topics`, unless it is there already (the first channel of a
-/// topic gives its type).
-fn add_topic(topics: &mut Vec<TopicInfo>, name: &str, type_name: Option<&str>, encoding: &str) {
-    if topics.iter().any(|t| t.name == name) {
-        return;
-    }
-    topics.push(TopicInfo {
-        name: name.to_string(),
-        type_name: type_name.unwrap_or_default().to_string(),
-        serialization_format: encoding.to_string(),
-    });
-}
-
-/// Largest uncompressed size one chunk may claim, bytes (1 GiB; rosbag2 writes chunks of
-/// about 768 KiB): a larger claim is a damaged or hostile file.
-pub const MAX_CHUNK_BYTES: u64 = 1 << 30;
-
-/// Schemas (their names: the message types) and channels seen so far, by id.
-#[derive(Default)]
-struct Channels {
-    schemas: HashMap<u16, String>,
-    topics: HashMap<u16, String>,
-}
-
-/// Every message of the file, in file order, chunk by chunk. The chunks are decompressed
-/// here rather than by the mcap crate's message stream, which reserves whatever size a
-/// record claims before reading it: a damaged length aborted the process (found by
-/// `tests/fuzz.rs`). Here a record is never longer than the bytes present, a chunk never
-/// larger than [`MAX_CHUNK_BYTES`] nor all of them than
-/// [`super::decompress::MAX_DECOMPRESSED_BYTES`], and each chunk's CRC is checked: a flipped bit
-/// must not become a moved eavesdropper.
-fn read_messages(
-    path: &Path,
-    bytes: &[u8],
-    topics: &mut Vec<TopicInfo>,
-    messages: &mut Vec<RawMessage>,
-) -> Result<(), BagError> {
-    let err = |source| BagError::Mcap {
-        path: path.to_path_buf(),
-        source,
-    };
-    let mut channels = Channels::default();
-    let mut total = 0u64;
-    for (k, record) in mcap::read::LinearReader::new(bytes)
-        .map_err(err)?
-        .enumerate()
-    {
-        // The reader repeats a fault forever: the first one ends the file.
-        match record.map_err(err)? {
-            Record::Chunk { header, data } => {
-                total = total.saturating_add(header.uncompressed_size);
-                let limit = super::decompress::MAX_DECOMPRESSED_BYTES;
-                if total > limit {
-                    return Err(BagError::OverLimit {
-                        path: path.to_path_buf(),
-                        what: format!("the chunks claim {total} bytes uncompressed together"),
-                        limit: format!("{limit} bytes"),
-                    });
-                }
-                let inner = decompress_chunk(path, k, &header, &data)?;
-                for r in mcap::read::LinearReader::sans_magic(&inner) {
-                    take(path, r.map_err(err)?, &mut channels, topics, messages)?;
-                }
-            }
-            r => take(path, r, &mut channels, topics, messages)?,
         }
     }
     Ok(())
 }
 
-/// One schema, channel or message record into `channels`, `topics` and `messages`.
+/// Schemas (their names: the message types) and channels seen so far, by id.
+#[derive(Default)]
+struct State {
+    schemas: HashMap<u16, String>,
+    topics: HashMap<u16, String>,
+    /// Every channel record, with its id, in file order.
+    channels_seen: Vec<(u16, TopicInfo)>,
+    /// Message records read, kept or not.
+    messages: u64,
+    /// What the statistics record says the file holds.
+    statistics_count: Option<u64>,
+}
+
+/// Every record of the file, in file order, chunk by chunk. The chunks are decompressed
+/// here rather than by the mcap crate's message stream, which reserves whatever size a
+/// record claims before reading it: a damaged length aborted the process (found by
+/// `tests/fuzz.rs`). Here no record is longer than [`MAX_RECORD_BYTES`], a chunk never
+/// larger than [`MAX_CHUNK_BYTES`] uncompressed, and each chunk's CRC is checked: a flipped
+/// bit must not become a moved eavesdropper.
+fn read_records(
+    path: &Path,
+    input: &mut dyn Read,
+    sink: &mut Sink,
+    state: &mut State,
+) -> Result<(), BagError> {
+    let err = |source| BagError::Mcap {
+        path: path.to_path_buf(),
+        source,
+    };
+    let mut reader = LinearReader::new_with_options(
+        LinearReaderOptions::default()
+            .with_record_length_limit(MAX_RECORD_BYTES as usize)
+            .with_emit_chunks(true),
+    );
+    let mut k = 0usize;
+    while let Some(event) = reader.next_event() {
+        match event.map_err(err)? {
+            LinearReadEvent::ReadRequest(need) => {
+                let buf = reader.insert(need.min(READ_BYTES));
+                let n = read_some(input, buf).map_err(io(path))?;
+                reader.notify_read(n);
+            }
+            LinearReadEvent::Record { data, opcode } => {
+                // The reader repeats a fault forever: the first one ends the file.
+                match mcap::parse_record(opcode, data).map_err(err)? {
+                    Record::Chunk { header, data } => {
+                        let inner = decompress_chunk(path, k, &header, &data)?;
+                        for r in mcap::read::LinearReader::sans_magic(&inner) {
+                            take(path, r.map_err(err)?, sink, state)?;
+                        }
+                    }
+                    r => take(path, r, sink, state)?,
+                }
+                k += 1;
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Reads into `buf` until it is full or the input ends; the count read (0 at the end).
+fn read_some(input: &mut dyn Read, buf: &mut [u8]) -> std::io::Result<usize> {
+    let mut n = 0;
+    while n < buf.len() {
+        match input.read(&mut buf[n..]) {
+            Ok(0) => break,
+            Ok(m) => n += m,
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => {}
+            Err(e) => return Err(e),
+        }
+    }
+    Ok(n)
+}
+
+/// One schema, channel, statistics or message record into `state` and `sink`.
 fn take(
     path: &Path,
     record: Record<'_>,
-    channels: &mut Channels,
-    topics: &mut Vec<TopicInfo>,
-    messages: &mut Vec<RawMessage>,
+    sink: &mut Sink,
+    state: &mut State,
 ) -> Result<(), BagError> {
     match record {
         Record::Schema { header, .. } => {
-            channels.schemas.insert(header.id, header.name);
+            state.schemas.insert(header.id, header.name);
         }
         Record::Channel(c) => {
-            let type_name = channels.schemas.get(&c.schema_id).map(String::as_str);
-            add_topic(topics, &c.topic, type_name, &c.message_encoding);
-            channels.topics.insert(c.id, c.topic);
+            let type_name = state.schemas.get(&c.schema_id).cloned().unwrap_or_default();
+            state.channels_seen.push((
+                c.id,
+                TopicInfo {
+                    name: c.topic.clone(),
+                    type_name,
+                    serialization_format: c.message_encoding.clone(),
+                },
+            ));
+            state.topics.insert(c.id, c.topic);
         }
+        Record::Statistics(s) => state.statistics_count = Some(s.message_count),
         Record::Message { header, data } => {
-            let topic =
-                channels
-                    .topics
-                    .get(&header.channel_id)
-                    .ok_or_else(|| BagError::Corrupt {
-                        path: path.to_path_buf(),
-                        what: format!(
-                            "a message on channel {} before that channel's record",
-                            header.channel_id
-                        ),
-                    })?;
-            messages.push(RawMessage {
-                topic: topic.clone(),
-                log_time_ns: header.log_time,
-                data: data.into_owned(),
-            });
+            state.messages += 1;
+            let topic = state
+                .topics
+                .get(&header.channel_id)
+                .ok_or_else(|| BagError::Corrupt {
+                    path: path.to_path_buf(),
+                    what: format!(
+                        "a message on channel {} before that channel's record",
+                        header.channel_id
+                    ),
+                })?;
+            if sink.keeps(topic) {
+                sink.push(path, topic, header.log_time, &data)?;
+            } else {
+                sink.skip(topic, 1);
+            }
         }
         _ => {}
     }
@@ -159,7 +177,6 @@ fn decompress_chunk(
     header: &mcap::records::ChunkHeader,
     data: &[u8],
 ) -> Result<Vec<u8>, BagError> {
-    use std::io::Read;
     let corrupt = |what: String| BagError::Corrupt {
         path: path.to_path_buf(),
         what: format!("chunk record {k}: {what}"),

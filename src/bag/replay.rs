@@ -22,7 +22,7 @@ use nalgebra::Vector2;
 
 use super::error::{io, BagError};
 use super::qos::Qos;
-use super::reader::{open, Bag};
+use super::reader::{open_topics, Bag};
 use super::writer::{BagWriter, WriterOptions};
 use crate::engine::{self, Engine, EngineConfig, Input, Ledger, Level, Output};
 use crate::model::Scenario;
@@ -243,18 +243,30 @@ fn xy(p: &crate::msgs::geometry_msgs::Point) -> Vector2<f64> {
     Vector2::new(p.x, p.y)
 }
 
+/// The node's name for the bag topic `bag_topic`, after the remaps.
+fn node_name(remaps: &[(String, String)], bag_topic: &str) -> String {
+    remaps
+        .iter()
+        .find(|(from, _)| from == bag_topic)
+        .map_or(bag_topic.to_string(), |(_, to)| to.clone())
+}
+
+/// Whether the bag topic `bag_topic` is one the node reads (so its messages are kept).
+fn is_input(remaps: &[(String, String)], bag_topic: &str) -> bool {
+    let name = node_name(remaps, bag_topic);
+    INPUT_TOPICS.iter().any(|(n, _)| *n == name)
+}
+
 /// Checks the bag's topics and decodes its inputs (before anything is written).
 fn events(
     bag: &Bag,
     remaps: &[(String, String)],
     summary: &mut ReplaySummary,
 ) -> Result<Vec<(u64, Event)>, BagError> {
-    let node_name = |bag_topic: &str| {
-        remaps
-            .iter()
-            .find(|(from, _)| from == bag_topic)
-            .map_or(bag_topic.to_string(), |(_, to)| to.clone())
-    };
+    let node_name = |bag_topic: &str| node_name(remaps, bag_topic);
+    for (topic, n) in &bag.skipped {
+        *summary.skipped.entry(topic.clone()).or_default() += n;
+    }
     let mut known: BTreeMap<String, &'static str> = BTreeMap::new();
     for t in &bag.topics {
         let name = node_name(&t.name);
@@ -449,7 +461,9 @@ pub fn replay(opts: &ReplayOptions) -> Result<ReplaySummary, BagError> {
     if let Some(path) = &opts.dump_json {
         crate::output::check_writable_file(path).map_err(io(path))?;
     }
-    let bag = open(&opts.input)?;
+    // Only the input topics' messages are kept; the others are counted (docs/replay.md,
+    // "Memory").
+    let bag = open_topics(&opts.input, &|t| is_input(&opts.remaps, t))?;
     let mut summary = ReplaySummary {
         output: opts.output.clone(),
         ..ReplaySummary::default()
