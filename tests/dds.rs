@@ -68,3 +68,55 @@ fn a_sample_written_without_a_timestamp_carries_its_write_time() {
         "{stamp:?} not within the write call ({before:?}..{after:?})"
     );
 }
+
+/// `fixes/0006-fragment-size-limit.patch`: a fragmented sample larger than 1 MiB is dropped
+/// by the reader, not reassembled (a DATA_FRAG's claimed size was allocated and zeroed as
+/// claimed, up to 4 GiB from one packet); one under the limit arrives.
+#[test]
+fn fragmented_samples_over_the_limit_are_dropped_and_smaller_ones_arrive() {
+    let domain = 150 + ((std::process::id() + 40) % 80) as u16;
+    let qos = QosPolicyBuilder::new()
+        .best_effort()
+        .history(History::KeepAll)
+        .build();
+    let make = || {
+        DomainParticipantBuilder::new(domain)
+            .build()
+            .expect("participant")
+    };
+    let (writing, reading) = (make(), make());
+    let topic_of = |p: &rustdds::DomainParticipant| {
+        p.create_topic(
+            "relay_planner_big".into(),
+            "std_msgs::msg::dds_::String_".into(),
+            &qos,
+            TopicKind::NoKey,
+        )
+        .expect("topic")
+    };
+    let writer = writing
+        .create_publisher(&qos)
+        .expect("publisher")
+        .create_datawriter_no_key_cdr::<String>(&topic_of(&writing), None)
+        .expect("writer");
+    let mut reader = reading
+        .create_subscriber(&qos)
+        .expect("subscriber")
+        .create_datareader_no_key_cdr::<String>(&topic_of(&reading), None)
+        .expect("reader");
+    let small = "s".repeat(512 << 10);
+    let big = "b".repeat(2 << 20);
+    let deadline = Instant::now() + Duration::from_secs(30);
+    let mut got = Vec::new();
+    // Best effort: written until the small one arrives (the first ones may precede matching).
+    while !got.iter().any(|s: &String| s.starts_with('s')) {
+        assert!(Instant::now() < deadline, "no sample within 30 s");
+        writer.write(big.clone(), None).expect("write");
+        writer.write(small.clone(), None).expect("write");
+        std::thread::sleep(Duration::from_millis(200));
+        while let Some(s) = reader.take_next_sample().expect("take") {
+            got.push(s.value().clone());
+        }
+    }
+    assert!(got.iter().all(|s| s.len() == small.len()), "a sample over 1 MiB arrived");
+}

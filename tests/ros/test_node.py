@@ -51,7 +51,7 @@ LATCHED = QoSProfile(
 class Node_:
     """A started relay_planner process and its log."""
 
-    def __init__(self, horizon=60.0, iterations=30, extra=()):
+    def __init__(self, horizon=60.0, iterations=30, extra=(), preexec_fn=None):
         self.dir = tempfile.TemporaryDirectory()
         params = Path(self.dir.name) / "params.yaml"
         params.write_text(SHORT.format(horizon=horizon, iterations=iterations))
@@ -61,6 +61,7 @@ class Node_:
             [BIN, "--ros-args", "--params-file", str(params), *extra],
             stdout=self.log,
             stderr=subprocess.STDOUT,
+            preexec_fn=preexec_fn,
         )
 
     def stop(self):
