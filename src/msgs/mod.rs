@@ -3,7 +3,7 @@
 //! - One module per ROS package: [`relay_planner`] (ours, from `msg/*.msg`),
 //!   [`builtin_interfaces`], [`std_msgs`], [`geometry_msgs`], [`nav_msgs`], [`sensor_msgs`],
 //!   [`visualization_msgs`], [`diagnostic_msgs`], [`rosgraph_msgs`], [`std_srvs`] and
-//!   [`rcl_interfaces`]. Every struct lists its fields in the `.msg` order with the `.msg`
+//!   [`rcl_interfaces`]; [`lifecycle_msgs`] and [`bond`] for managed mode. Every struct lists its fields in the `.msg` order with the `.msg`
 //!   names: CDR is positional, so the order *is* the wire layout (`tests/msgs/` checks it
 //!   against the definitions).
 //! - [`RosMessage`] gives each type its ROS name (`pkg/msg/Type`) and `.msg` text;
@@ -25,6 +25,7 @@ macro_rules! ros_message {
     };
 }
 
+pub mod bond;
 pub mod bounded;
 pub mod builtin_interfaces;
 mod cdr;
@@ -32,6 +33,7 @@ mod convert;
 mod definition;
 pub mod diagnostic_msgs;
 pub mod geometry_msgs;
+pub mod lifecycle_msgs;
 pub mod nav_msgs;
 pub mod rcl_interfaces;
 pub mod relay_planner;

@@ -8,7 +8,7 @@
 
 use sha2::{Digest, Sha256};
 
-use super::{definition, service_types};
+use super::{bond, definition, lifecycle_msgs, service_types};
 
 /// `type_description_interfaces/msg/FieldType` ids.
 pub mod type_id {
@@ -177,6 +177,8 @@ pub fn text(type_name: &str) -> Option<&'static str> {
     definition::definition(type_name).or_else(|| {
         service_types::TEXTS
             .iter()
+            .chain(lifecycle_msgs::TEXTS)
+            .chain(bond::TEXTS)
             .find(|(name, _)| *name == type_name)
             .map(|(_, text)| *text)
     })

@@ -4,7 +4,9 @@
 use nalgebra::Vector2;
 
 use super::error::{invalid, wrong_type};
-use super::{validate_scenario, ParamValue, ParamsError, PARAMETERS, STATE_FILE, USE_SIM_TIME};
+use super::{
+    validate_scenario, ParamValue, ParamsError, MANAGED, PARAMETERS, STATE_FILE, USE_SIM_TIME,
+};
 use crate::model::Scenario;
 
 fn to_double(name: &str, v: &ParamValue) -> Result<f64, ParamsError> {
@@ -124,7 +126,7 @@ pub(super) fn assign(s: &mut Scenario, name: &str, v: &ParamValue) -> Result<(),
             other => return Err(wrong_type(name, "string", other)),
         },
         // Every ROS 2 node has it; the planner has no clock, so only the type is checked.
-        USE_SIM_TIME => {
+        USE_SIM_TIME | MANAGED => {
             to_bool(name, v)?;
         }
         STATE_FILE => {
@@ -150,7 +152,7 @@ pub(super) fn suggest(name: &str) -> Option<&'static str> {
     let candidates = PARAMETERS
         .iter()
         .map(|p| p.name)
-        .chain([USE_SIM_TIME, STATE_FILE]);
+        .chain([USE_SIM_TIME, STATE_FILE, MANAGED]);
     let (best, distance) = candidates
         .map(|c| (c, strsim::levenshtein(name, c)))
         .min_by_key(|&(_, d)| d)?;
@@ -165,6 +167,19 @@ pub fn set_parameter(s: &mut Scenario, name: &str, value: &ParamValue) -> Result
     let mut candidate = s.clone();
     assign(&mut candidate, name, value)?;
     validate_scenario(&candidate)?;
+    *s = candidate;
+    Ok(())
+}
+
+/// Type-check and store one value, the whole scenario left for later (a managed node's
+/// configure validates it). On an error `s` is left unchanged.
+pub fn assign_parameter(
+    s: &mut Scenario,
+    name: &str,
+    value: &ParamValue,
+) -> Result<(), ParamsError> {
+    let mut candidate = s.clone();
+    assign(&mut candidate, name, value)?;
     *s = candidate;
     Ok(())
 }

@@ -26,14 +26,14 @@ mod validate;
 mod value;
 mod yaml;
 
-pub use assign::{apply_overrides, set_parameter};
+pub use assign::{apply_overrides, assign_parameter, set_parameter};
 pub use error::ParamsError;
 pub use table::{get_parameter, parameters, ParamInfo, PARAMETERS};
 pub use validate::{bounds, validate_scenario, Bounds};
 pub use value::ParamValue;
 pub use yaml::{
-    load_scenario, parse_param_value, parse_scenario, parse_scenario_onto, read_parameter_file,
-    state_file_in, to_yaml, use_sim_time_in,
+    load_scenario, managed_in, parse_param_value, parse_scenario, parse_scenario_onto,
+    read_parameter_file, state_file_in, to_yaml, use_sim_time_in,
 };
 
 /// The node name whose section a parameter file is read from (besides the `/**` wildcard).
@@ -45,3 +45,7 @@ const USE_SIM_TIME: &str = "use_sim_time";
 /// The node's mission state file (read-only, read at start-up); accepted and ignored by the
 /// scenario.
 pub const STATE_FILE: &str = "state_file";
+
+/// Whether the node is a managed (lifecycle) node (read-only, read at start-up); accepted
+/// and ignored by the scenario.
+pub const MANAGED: &str = "managed";

@@ -10,8 +10,8 @@ use super::assign::assign;
 use super::error::unsupported;
 use super::value::format_string;
 use super::{
-    get_parameter, validate_scenario, ParamInfo, ParamValue, ParamsError, NODE_NAME, PARAMETERS,
-    STATE_FILE, USE_SIM_TIME,
+    get_parameter, validate_scenario, ParamInfo, ParamValue, ParamsError, MANAGED, NODE_NAME,
+    PARAMETERS, STATE_FILE, USE_SIM_TIME,
 };
 use crate::model::{limits, Scenario};
 
@@ -316,6 +316,14 @@ pub fn use_sim_time_in(yaml: &str) -> Option<bool> {
 pub fn state_file_in(yaml: &str) -> Option<String> {
     match startup_value_in(yaml, STATE_FILE)? {
         Value::String(path) => Some(path),
+        _ => None,
+    }
+}
+
+/// The `managed` value a parameter file sets for this node, if any (as [`use_sim_time_in`]).
+pub fn managed_in(yaml: &str) -> Option<bool> {
+    match startup_value_in(yaml, MANAGED)? {
+        Value::Bool(b) => Some(b),
         _ => None,
     }
 }

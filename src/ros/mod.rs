@@ -14,6 +14,9 @@
 //!
 //! SIGINT and SIGTERM stop the node at once, a running solve included.
 //!
+//! With `-p managed:=true` it is a lifecycle node ([`lifecycle`]): it starts unconfigured
+//! and plans and sends setpoints only while active.
+//!
 //! Every scenario parameter is declared on the node; a set is validated against the whole
 //! scenario before it is accepted, and a planning parameter triggers a replan.
 //!
@@ -21,11 +24,13 @@
 //! `qos` (the topics' QoS), `publish` (engine outputs to the publishers, through
 //! [`outputs`], which the bag replay shares), [`parameters`] (the `rcl_interfaces`
 //! services), [`mod@reference`] (the parameter table of docs/node.md), `replan_service`,
-//! `sim_clock` (`/clock` with `use_sim_time`), `solver_thread` (the solve's stop flag and
+//! `startup` (the start-up parameters, type hashes and signals), [`lifecycle`] (managed
+//! mode), `sim_clock` (`/clock` with `use_sim_time`), `solver_thread` (the solve's stop flag and
 //! priority), `state_file`, `log` (console and `/rosout`), `markers`, [`discovery`] (the
 //! ROS discovery variables) and [`type_description`].
 
 pub mod discovery;
+mod lifecycle;
 mod log;
 mod markers;
 pub mod names;
@@ -37,6 +42,7 @@ pub mod reference;
 mod replan_service;
 mod sim_clock;
 mod solver_thread;
+mod startup;
 mod state_file;
 pub mod type_description;
 
@@ -63,7 +69,7 @@ use crate::msgs::nav_msgs::Odometry;
 use crate::msgs::rosgraph_msgs::Clock;
 use crate::msgs::std_srvs::{TriggerRequest, TriggerResponse};
 use crate::msgs::{RelayPlan, SlotSetpoint};
-use crate::params::{self, ParamValue};
+use crate::params;
 use crate::ros_args::{self, Parsed};
 use log::Logger;
 use publish::{publish, Outputs};
@@ -71,6 +77,7 @@ use qos::{reliable, INPUT_QOS};
 use replan_service::replan_response;
 use sim_clock::clock_in_range;
 use solver_thread::{lower_this_thread_priority, StopFlag};
+use startup::{announce_type_hashes, next_if_some, shutdown_signal, startup_from_args, Startup};
 
 /// Why the node could not run.
 #[derive(Debug, Error)]
@@ -105,29 +112,6 @@ impl Message for SlotSetpoint {}
 impl Message for TriggerRequest {}
 impl Message for TriggerResponse {}
 
-/// Puts `typehash=RIHS01_...;` in the USER_DATA of every endpoint of a type this crate
-/// knows, as rmw does, so that `ros2 topic info -v` shows the hashes (with the RustDDS patch
-/// `0003-endpoint-user-data`): a topic's message type hash, and for both endpoints of a
-/// service the service type's hash.
-fn announce_type_hashes() {
-    use crate::msgs::{dds_type_name, service_types, type_hash};
-    let announce = |dds_name: Option<String>, hash: Option<String>| {
-        if let (Some(dds_name), Some(hash)) = (dds_name, hash) {
-            let user_data = format!("typehash={hash};");
-            rustdds::discovery::set_endpoint_user_data(&dds_name, user_data.as_bytes());
-        }
-    };
-    for ros_name in crate::msgs::registered_types().filter(|n| n.contains("/msg/")) {
-        announce(dds_type_name(ros_name), type_hash::rihs01(ros_name));
-    }
-    for service in service_types::SERVICES {
-        let hash = type_hash::rihs01(service);
-        for part in ["Request", "Response"] {
-            announce(dds_type_name(&format!("{service}_{part}")), hash.clone());
-        }
-    }
-}
-
 /// Diagnostics go out at least this often, as diagnostic_updater's default.
 const DIAGNOSTICS_PERIOD: Duration = Duration::from_secs(1);
 
@@ -148,71 +132,6 @@ pub fn run(ros: Parsed) -> Result<(), NodeError> {
     result
 }
 
-/// Resolves when SIGINT or SIGTERM arrives (what `ros2 launch` and systemd send).
-async fn shutdown_signal() {
-    #[cfg(unix)]
-    {
-        use tokio::signal::unix::{signal, SignalKind};
-        match signal(SignalKind::terminate()) {
-            Ok(mut term) => {
-                tokio::select! {
-                    _ = tokio::signal::ctrl_c() => {}
-                    _ = term.recv() => {}
-                }
-            }
-            Err(_) => drop(tokio::signal::ctrl_c().await),
-        }
-    }
-    #[cfg(not(unix))]
-    drop(tokio::signal::ctrl_c().await);
-}
-
-/// The next item of an optional stream; never resolves without one.
-async fn next_if_some<S: futures::Stream + Unpin>(s: &mut Option<S>) -> Option<S::Item> {
-    match s {
-        Some(s) => s.next().await,
-        None => std::future::pending().await,
-    }
-}
-
-/// What the node starts with: the scenario from `--params-file` and `-p` arguments, and the
-/// start-up parameters beside it.
-struct Startup {
-    scenario: Scenario,
-    use_sim_time: bool,
-    /// Empty: no state file.
-    state_file: String,
-}
-
-fn startup_from_args(ros: &Parsed, node_name: &str) -> Result<Startup, NodeError> {
-    let mut scenario = Scenario::paper();
-    let mut use_sim_time = false;
-    let mut state_file = String::new();
-    for file in &ros.params_files {
-        let text = params::read_parameter_file(file)?;
-        scenario = params::parse_scenario_onto(&scenario, &text, &file.display().to_string())?;
-        use_sim_time = params::use_sim_time_in(&text).unwrap_or(use_sim_time);
-        state_file = params::state_file_in(&text).unwrap_or(state_file);
-    }
-    let overrides: Vec<(String, ParamValue)> = ros
-        .params_for(node_name)
-        .map(|p| (p.name.clone(), p.value.clone()))
-        .collect();
-    for (name, value) in &overrides {
-        match (name.as_str(), value) {
-            ("use_sim_time", v) => use_sim_time = matches!(v, ParamValue::Bool(true)),
-            (params::STATE_FILE, ParamValue::String(path)) => state_file = path.clone(),
-            _ => {}
-        }
-    }
-    let scenario = params::apply_overrides(&scenario, &overrides)?;
-    Ok(Startup {
-        scenario,
-        use_sim_time,
-        state_file,
-    })
-}
-
 /// A resolved, remapped topic name as ros2-client wants it.
 fn topic_name(ros: &Parsed, name: &str) -> Result<Name, NodeError> {
     let remapped = ros.resolve_topic(name)?;
@@ -226,6 +145,7 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
         scenario,
         use_sim_time,
         state_file,
+        managed,
     } = startup_from_args(&ros, &node_name)?;
     // The saved mission is read before the node joins the graph: a refused file stops it
     // before anything is announced.
@@ -288,12 +208,34 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
             what: format!("parameter service {what}"),
             detail,
         })?;
-    let mission_active = Arc::new(std::sync::atomic::AtomicBool::new(true));
+    let (change_tx, mut change_rx) = mpsc::unbounded_channel::<lifecycle::ChangeRequest>();
+    let mut lifecycle = None;
+    let mut lifecycle_task = None;
+    if managed {
+        let bond_topic = topic_name(&ros, "bond")?;
+        let (lc, services) = lifecycle::Lifecycle::create(
+            &mut node,
+            &full_name,
+            &node_name,
+            &bond_topic,
+            &service_qos,
+        )
+        .map_err(|(what, detail)| NodeError::Setup {
+            what: format!("lifecycle {what}"),
+            detail,
+        })?;
+        lifecycle_task = Some(tokio::spawn(
+            services.serve(lc.current(), change_tx.clone()),
+        ));
+        lifecycle = Some(lc);
+    }
+    let mission_active = Arc::new(std::sync::atomic::AtomicBool::new(!managed));
     let store = parameters::Store {
         scenario: Arc::clone(&shared),
         use_sim_time,
         state_file: state_file.clone(),
         mission_active: Arc::clone(&mission_active),
+        managed: lifecycle.as_ref().map(|l| l.unconfigured_flag()),
     };
     let parameter_task = tokio::spawn(parameter_services.serve(store, param_tx));
     let type_description = type_description::Service::create(&mut node, &full_name, &service_qos)
@@ -478,11 +420,19 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
             .map(|s| s.frame_id.clone())
             .unwrap_or_else(|_| "map".into())
     };
-    let (solve_tx, mut solve_rx) =
-        mpsc::unbounded_channel::<(u64, Result<Box<crate::planner::PlanOutcome>, String>, f64)>();
+    // Solves are tagged with the engine's generation: a managed node drops its engine on
+    // deactivate, and a late result must not reach the next one.
+    type Solved = (
+        u64,
+        u64,
+        Result<Box<crate::planner::PlanOutcome>, String>,
+        f64,
+    );
+    let (solve_tx, mut solve_rx) = mpsc::unbounded_channel::<Solved>();
+    let mut generation = 0u64;
     // The stop flag of the solve in flight (one at a time), raised by `CancelSolve`.
     let mut solve_stop: Option<(u64, Arc<StopFlag>)> = None;
-    let spawn_solve = |req: Box<SolveRequest>| {
+    let spawn_solve = |req: Box<SolveRequest>, generation: u64| {
         let tx = solve_tx.clone();
         let stop = Arc::new(StopFlag::default());
         let flag = stop.clone();
@@ -490,12 +440,23 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
             lower_this_thread_priority();
             let t0 = Instant::now();
             let result = engine::solve_observed(&req, flag.as_ref());
-            let _ = tx.send((req.id, result, t0.elapsed().as_secs_f64()));
+            let _ = tx.send((generation, req.id, result, t0.elapsed().as_secs_f64()));
         });
         stop
     };
-    let (mut engine, mut pending) = match saved {
-        Some(state) => {
+    let mut saved = saved;
+    let (mut engine, mut pending) = match (managed, saved.take()) {
+        // A saved mission is resumed by the first activation.
+        (true, state) => {
+            saved = state;
+            log(
+                &node,
+                Level::Info,
+                "managed: unconfigured; configure, then activate to plan and send setpoints",
+            );
+            (None, Vec::new())
+        }
+        (false, Some(state)) => {
             let (engine, out) = Engine::resume(&scenario, state, &full_name, now_s(sim_now))
                 .map_err(|e| NodeError::StateFile {
                     path: state_path.clone().unwrap_or_default(),
@@ -505,9 +466,9 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
             if let Ok(mut live) = shared.lock() {
                 *live = engine.scenario().clone();
             }
-            (engine, out)
+            (Some(engine), out)
         }
-        None => {
+        (false, None) => {
             let mut engine = Engine::new(scenario.clone(), EngineConfig::from_scenario(&scenario));
             let out = engine.start(now_s(sim_now));
             log(
@@ -519,7 +480,7 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
                     scenario.slots()
                 ),
             );
-            (engine, out)
+            (Some(engine), out)
         }
     };
     let mut saver = state_path.map(|p| state_file::Saver::new(p, full_name.clone()));
@@ -533,12 +494,24 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
     tick.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Skip);
     let mut diagnostics_tick = tokio::time::interval(DIAGNOSTICS_PERIOD);
     diagnostics_tick.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
+    let mut bond_tick = tokio::time::interval(lifecycle::HEARTBEAT_PERIOD);
+    bond_tick.set_missed_tick_behavior(tokio::time::MissedTickBehavior::Delay);
+    let live = || {
+        shared
+            .lock()
+            .map(|s| s.clone())
+            .unwrap_or_else(|e| e.into_inner().clone())
+    };
+    let mut stopping = false;
     loop {
         for o in pending.drain(..) {
+            if let Some(lc) = lifecycle.as_mut() {
+                lc.saw_output(&o);
+            }
             match o {
                 Output::SolveRequested(req) => {
                     let id = req.id;
-                    solve_stop = Some((id, spawn_solve(req)));
+                    solve_stop = Some((id, spawn_solve(req, generation)));
                 }
                 Output::CancelSolve(id) => {
                     if let Some((_, flag)) = solve_stop.as_ref().filter(|(i, _)| *i == id) {
@@ -547,15 +520,63 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
                 }
                 Output::Log(level, msg) => log(&node, level, &msg),
                 Output::MissionComplete => {}
-                other => publish(&out, &engine, other, &frame(), &full_name, now_s(sim_now)),
+                other => {
+                    if let Some(engine) = &engine {
+                        publish(&out, engine, other, &frame(), &full_name, now_s(sim_now));
+                    }
+                }
             }
         }
+        if stopping {
+            break;
+        }
         let input = tokio::select! {
-            _ = &mut shutdown => break,
+            _ = &mut shutdown => {
+                // A managed node runs shutdown (its events, the bond's last beat) first.
+                match lifecycle.as_mut() {
+                    Some(lc) => {
+                        pending = lc.shut_down(&mut engine, &live(), &full_name, now_s(sim_now));
+                        stopping = true;
+                        continue;
+                    }
+                    None => break,
+                }
+            }
+            Some((request, reply)) = change_rx.recv() => {
+                let Some(lc) = lifecycle.as_mut() else { continue };
+                let had_engine = engine.is_some();
+                let (success, outputs) =
+                    lc.change(&request, &mut engine, &live(), &mut saved, &full_name, now_s(sim_now));
+                if had_engine && engine.is_none() {
+                    // The engine is gone: its solve is stopped and its result dropped.
+                    if let Some((_, flag)) = solve_stop.take() {
+                        flag.0.store(true, std::sync::atomic::Ordering::Relaxed);
+                    }
+                    generation += 1;
+                    drop(out.diagnostics.publish(lc.diagnostics(&full_name)));
+                }
+                mission_active.store(engine.as_ref().is_some_and(|e| !e.is_complete()), std::sync::atomic::Ordering::SeqCst);
+                pending = outputs;
+                // The service task may be gone (the node is stopping).
+                let _ = reply.send(success);
+                continue;
+            }
+            _ = bond_tick.tick(), if lifecycle.is_some() => {
+                if let Some(lc) = &lifecycle {
+                    lc.heartbeat();
+                }
+                continue;
+            }
             _ = tick.tick() => Input::Tick,
             _ = diagnostics_tick.tick() => {
-                let d = Output::Diagnostics(engine.diagnostics());
-                publish(&out, &engine, d, &frame(), &full_name, now_s(sim_now));
+                match (&engine, &lifecycle) {
+                    (Some(engine), _) => {
+                        let d = Output::Diagnostics(engine.diagnostics());
+                        publish(&out, engine, d, &frame(), &full_name, now_s(sim_now));
+                    }
+                    (None, Some(lc)) => drop(out.diagnostics.publish(lc.diagnostics(&full_name))),
+                    (None, None) => {}
+                }
                 continue;
             }
             Some(c) = next_if_some(&mut clock_stream) => match c {
@@ -565,7 +586,12 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
                 },
                 Err(e) => { log(&node, Level::Warn, &format!("/clock: {e:?}")); continue }
             },
-            Some((id, result, secs)) = solve_rx.recv() => Input::SolveFinished { id, result, solve_time_s: secs },
+            Some((gen, id, result, secs)) = solve_rx.recv() => {
+                if gen != generation {
+                    continue;
+                }
+                Input::SolveFinished { id, result, solve_time_s: secs }
+            }
             Some((name, s)) = param_rx.recv() => Input::ParameterSet { name, scenario: Box::new(s) },
             Some(m) = src_stream.next() => match m {
                 Ok((p, _)) => Input::Source(Vector2::new(p.point.x, p.point.y)),
@@ -595,13 +621,29 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
                 Err(e) => { log(&node, Level::Warn, &format!("replan service: {e:?}")); continue }
             },
         };
-        pending = engine.handle(now_s(sim_now), input);
-        if let Some(e) = saver.as_mut().and_then(|s| s.save(&engine)) {
+        let input = match lifecycle.as_mut() {
+            Some(lc) => lc.input(engine.is_some(), input),
+            None => Some(input),
+        };
+        let Some(engine) = engine.as_mut().zip(input).map(|(e, i)| {
+            pending = e.handle(now_s(sim_now), i);
+            &*e
+        }) else {
+            if let Some(id) = replan_reply.take() {
+                let response = TriggerResponse {
+                    success: false,
+                    message: "the node is not active: activate it to plan".into(),
+                };
+                drop(server.async_send_response(id, response).await);
+            }
+            continue;
+        };
+        if let Some(e) = saver.as_mut().and_then(|s| s.save(engine)) {
             log(&node, Level::Warn, &e);
         }
         mission_active.store(!engine.is_complete(), std::sync::atomic::Ordering::SeqCst);
         if let Some(id) = replan_reply.take() {
-            let response = replan_response(&engine, &pending);
+            let response = replan_response(engine, &pending);
             if let Err(e) = server.async_send_response(id, response).await {
                 log(
                     &node,
@@ -618,6 +660,10 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
     parameter_task.abort();
     type_description_task.abort();
     spinner_task.abort();
+    if let Some(task) = lifecycle_task {
+        task.abort();
+        drop(task.await);
+    }
     drop(parameter_task.await);
     drop(type_description_task.await);
     drop(spinner_task.await);

@@ -28,7 +28,7 @@ use tokio::sync::mpsc::UnboundedSender;
 
 use crate::engine::{mission_parameter_refusal, MISSION_PARAMETERS};
 use crate::model::Scenario;
-use crate::params::{self, Bounds, ParamValue, STATE_FILE};
+use crate::params::{self, Bounds, ParamValue, MANAGED, STATE_FILE};
 
 /// The one node parameter that is not part of the scenario.
 pub const USE_SIM_TIME: &str = "use_sim_time";
@@ -53,6 +53,9 @@ pub struct Store {
     /// Whether a mission is planned or flying (the node keeps it current): then the
     /// [`MISSION_PARAMETERS`] are refused.
     pub mission_active: Arc<AtomicBool>,
+    /// Managed mode: `Some`, raised while unconfigured, when a set is only type-checked and
+    /// configure validates the whole scenario.
+    pub managed: Option<Arc<AtomicBool>>,
 }
 
 impl Store {
@@ -66,13 +69,13 @@ impl Store {
         self.live().clone()
     }
 
-    /// Every declared name, in table order, `state_file` and `use_sim_time` last.
+    /// Every declared name, in table order, `state_file`, `managed` and `use_sim_time` last.
     pub fn names(&self) -> Vec<String> {
         let s = self.snapshot();
         params::parameters(&s)
             .into_iter()
             .map(|(n, _)| n.to_string())
-            .chain([STATE_FILE.to_string(), USE_SIM_TIME.to_string()])
+            .chain([STATE_FILE, MANAGED, USE_SIM_TIME].map(String::from))
             .collect()
     }
 
@@ -84,6 +87,9 @@ impl Store {
         if name == STATE_FILE {
             return Some(ParamValue::String(self.state_file.clone()));
         }
+        if name == MANAGED {
+            return Some(ParamValue::Bool(self.managed.is_some()));
+        }
         params::get_parameter(&self.snapshot(), name)
     }
 
@@ -92,11 +98,15 @@ impl Store {
     pub fn try_set(&self, changes: &[(String, RosValue)]) -> Result<Scenario, String> {
         let mut s = self.snapshot();
         let active = self.mission_active.load(Ordering::SeqCst);
+        let whole = !self
+            .managed
+            .as_ref()
+            .is_some_and(|unconfigured| unconfigured.load(Ordering::SeqCst));
         for (name, value) in changes {
             if active && MISSION_PARAMETERS.contains(&name.as_str()) {
                 return Err(mission_parameter_refusal(name));
             }
-            set_one(&mut s, name, value)?;
+            set_checked(&mut s, name, value, whole)?;
         }
         Ok(s)
     }
@@ -110,10 +120,22 @@ impl Store {
 /// (read-only and undeclared names, unsupported types, the validator), as the reason text
 /// the response carries.
 pub fn set_one(s: &mut Scenario, name: &str, value: &RosValue) -> Result<(), String> {
+    set_checked(s, name, value, true)
+}
+
+/// As [`set_one`]; `whole: false` only type-checks the value (a managed node while
+/// unconfigured: configure validates the scenario).
+fn set_checked(s: &mut Scenario, name: &str, value: &RosValue, whole: bool) -> Result<(), String> {
     if name == USE_SIM_TIME {
         return Err(format!(
             "parameter '{USE_SIM_TIME}' is read only: the clock is chosen at start-up \
              (-p use_sim_time:=true or a parameter file)"
+        ));
+    }
+    if name == MANAGED {
+        return Err(format!(
+            "parameter '{MANAGED}' is read only: managed (lifecycle) mode is chosen at \
+             start-up (-p managed:=true or a parameter file)"
         ));
     }
     if name == STATE_FILE {
@@ -135,7 +157,12 @@ pub fn set_one(s: &mut Scenario, name: &str, value: &RosValue) -> Result<(), Str
         };
         format!("parameter '{name}': {kind} values are not supported")
     })?;
-    params::set_parameter(s, name, &v).map_err(|e| e.to_string())
+    if whole {
+        params::set_parameter(s, name, &v)
+    } else {
+        params::assign_parameter(s, name, &v)
+    }
+    .map_err(|e| e.to_string())
 }
 
 /// A scenario value as ros2-client's.
@@ -190,6 +217,14 @@ pub fn descriptor(store: &Store, name: &str) -> raw::ParameterDescriptor {
     d.r#type = type_code(&value);
     if name == USE_SIM_TIME {
         d.description = "use the /clock topic's time (rosgraph_msgs/msg/Clock)".into();
+        d.additional_constraints = "read at start-up".into();
+        d.read_only = true;
+        return d;
+    }
+    if name == MANAGED {
+        d.description = "a managed (lifecycle) node: starts unconfigured and plans and sends \
+                         setpoints only while active (docs/node.md, managed mode)"
+            .into();
         d.additional_constraints = "read at start-up".into();
         d.read_only = true;
         return d;
@@ -448,6 +483,7 @@ mod tests {
             use_sim_time: false,
             state_file: String::new(),
             mission_active: Arc::new(AtomicBool::new(false)),
+            managed: None,
         }
     }
 

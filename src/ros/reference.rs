@@ -10,11 +10,11 @@ use std::sync::{Arc, Mutex};
 use super::parameters::{descriptor, Store, MISSION_FIXED, USE_SIM_TIME, WHOLE_SCENARIO};
 use crate::engine::{MISSION_PARAMETERS, NODE_PARAMETERS};
 use crate::model::Scenario;
-use crate::params::{self, STATE_FILE};
+use crate::params::{self, MANAGED, STATE_FILE};
 
 /// When a valid set of `name` takes effect on a running node.
 fn applies(name: &str) -> &'static str {
-    if name == USE_SIM_TIME || name == STATE_FILE {
+    if name == USE_SIM_TIME || name == STATE_FILE || name == MANAGED {
         "start-up (read only)"
     } else if MISSION_PARAMETERS.contains(&name) {
         "between missions"
@@ -33,6 +33,7 @@ pub fn parameter_reference() -> String {
         use_sim_time: false,
         state_file: String::new(),
         mission_active: Arc::new(AtomicBool::new(false)),
+        managed: None,
     };
     let mut out = String::from(
         "| name | type | unit | default | range and constraints | a set applies | meaning |\n\
