@@ -32,8 +32,8 @@ fn the_node_reference_lists_every_parameter_as_the_code_declares_it() {
 fn the_reference_has_a_row_per_declared_parameter_with_its_default() {
     let table = parameter_reference();
     let rows: Vec<&str> = table.lines().skip(2).collect();
-    // The scenario's parameters, then state_file and use_sim_time.
-    assert_eq!(rows.len(), relay_planner::params::PARAMETERS.len() + 2);
+    // The scenario's parameters, then state_file, managed and use_sim_time.
+    assert_eq!(rows.len(), relay_planner::params::PARAMETERS.len() + 3);
     let row = |name: &str| {
         rows.iter()
             .find(|r| r.starts_with(&format!("| `{name}` |")))

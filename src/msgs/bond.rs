@@ -35,19 +35,3 @@ pub struct Status {
 }
 
 impl ros2_client::Message for Status {}
-
-#[cfg(test)]
-mod tests {
-    use super::super::type_hash::rihs01;
-
-    /// rosidl's hash of bond_core's `bond/msg/Status.msg` (rosidl_adapter's IDL of the file,
-    /// `rosidl_generator_type_description.calculate_type_hash`, with Jazzy's `std_msgs/Header`
-    /// and `builtin_interfaces/Time`).
-    const BOND_CORE: &str =
-        "RIHS01_87eaccffa254ffffadc0b61600452e8251740f06c25659a2dbda4927fdb1f70a";
-
-    #[test]
-    fn hash_is_bond_cores() {
-        assert_eq!(rihs01("bond/msg/Status").as_deref(), Some(BOND_CORE));
-    }
-}

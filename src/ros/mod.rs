@@ -14,7 +14,7 @@
 //!
 //! SIGINT and SIGTERM stop the node at once, a running solve included.
 //!
-//! With `-p managed:=true` it is a lifecycle node ([`lifecycle`]): it starts unconfigured
+//! With `-p managed:=true` it is a lifecycle node (`lifecycle`): it starts unconfigured
 //! and plans and sends setpoints only while active.
 //!
 //! Every scenario parameter is declared on the node; a set is validated against the whole
@@ -24,7 +24,7 @@
 //! `qos` (the topics' QoS), `publish` (engine outputs to the publishers, through
 //! [`outputs`], which the bag replay shares), [`parameters`] (the `rcl_interfaces`
 //! services), [`mod@reference`] (the parameter table of docs/node.md), `replan_service`,
-//! `startup` (the start-up parameters, type hashes and signals), [`lifecycle`] (managed
+//! `startup` (the start-up parameters, type hashes and signals), `lifecycle` (managed
 //! mode), `sim_clock` (`/clock` with `use_sim_time`), `solver_thread` (the solve's stop flag and
 //! priority), `state_file`, `log` (console and `/rosout`), `markers`, [`discovery`] (the
 //! ROS discovery variables) and [`type_description`].
