@@ -118,5 +118,8 @@ fn fragmented_samples_over_the_limit_are_dropped_and_smaller_ones_arrive() {
             got.push(s.value().clone());
         }
     }
-    assert!(got.iter().all(|s| s.len() == small.len()), "a sample over 1 MiB arrived");
+    assert!(
+        got.iter().all(|s| s.len() == small.len()),
+        "a sample over 1 MiB arrived"
+    );
 }

@@ -5,6 +5,10 @@
 //! mutations, and requires a value or a clear error: never a panic, and nothing accepted
 //! that breaks the rules. The `--ros-args` parser has its own in `tests/ros_args/`.
 //!
+//! Bombs (`tests/ceiling/bombs.rs`: zstd and lz4 data inflating to gigabytes, chunks
+//! claiming more than they hold) are planted in the seed bags too; the real binary meets
+//! them under its memory ceiling in `tests/ceiling/`.
+//!
 //! The case count is bounded for CI; `FUZZ_CASES=100000 cargo test --release --test fuzz`
 //! runs longer. A crash found becomes a regression test below (`regressions`).
 
@@ -28,6 +32,12 @@ use ros2_client::rcl_interfaces::{
     DescribeParametersRequest, GetParametersRequest, ListParametersRequest, SetParametersRequest,
 };
 use ros2_client::ParameterValue as RosValue;
+
+#[allow(dead_code)]
+#[path = "ceiling/bombs.rs"]
+mod bombs;
+#[path = "fuzz/planted.rs"]
+mod planted;
 
 fn corpus(kind: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))

@@ -7,10 +7,10 @@
 /// largest input it reads, 64 eavesdroppers' poses, is under 4 KiB.
 pub const MAX_MESSAGE_BYTES: u64 = 1 << 20;
 
-/// Largest total the replay keeps of the input topics' messages, bytes (192 MiB, counting
+/// Largest total the replay keeps of the input topics' messages, bytes (256 MiB, counting
 /// each message's bookkeeping as [`KEPT_OVERHEAD_BYTES`]): a mission of the envelope's
-/// 3600 slots with every input at 50 Hz keeps about 40 MiB.
-pub const MAX_KEPT_BYTES: u64 = 192 << 20;
+/// 3600 slots with every input at 50 Hz keeps about 140 MiB.
+pub const MAX_KEPT_BYTES: u64 = 256 << 20;
 
 /// What a kept message costs beside its data (its topic, time and vector), bytes.
 pub const KEPT_OVERHEAD_BYTES: u64 = 96;

@@ -43,7 +43,18 @@ pub struct MakeOptions {
     pub speed_mps: f64,
     /// Bag time of the first message, s.
     pub start_time_s: f64,
+    /// Size of each message on [`PAYLOAD_TOPIC`], bytes of data (0: no such topic): a bag
+    /// that is mostly another sensor's, as a recording of a real vehicle is.
+    pub payload_bytes: usize,
+    /// [`PAYLOAD_TOPIC`] messages per second.
+    pub payload_hz: f64,
 }
+
+/// A topic the node does not read, of incompressible bytes (`std_msgs/msg/UInt8MultiArray`).
+pub const PAYLOAD_TOPIC: &str = "/payload";
+
+/// Largest `payload_bytes`, bytes (a chunk holds whole messages; see `limits`).
+pub const MAX_PAYLOAD_BYTES: usize = 16 << 20;
 
 impl MakeOptions {
     /// A walking eavesdropper for `scenario`: 20 s, 1 Hz positions, 10 Hz clock, 5 m/s.
@@ -58,6 +69,8 @@ impl MakeOptions {
             clock_hz: 10.0,
             speed_mps: 5.0,
             start_time_s: 1000.0,
+            payload_bytes: 0,
+            payload_hz: 0.0,
         }
     }
 }
@@ -109,10 +122,17 @@ fn check(o: &MakeOptions) -> Result<(), BagError> {
         let limit = format!("the bag must end by {MAX_BAG_TIME_S:e} s of bag time");
         return bad("--duration-s", o.duration_s, &limit);
     }
-    let steps = o.duration_s * (o.rate_hz + o.clock_hz);
+    if !(o.payload_hz.is_finite() && o.payload_hz >= 0.0) {
+        return bad("--payload-hz", o.payload_hz, "must be finite and >= 0");
+    }
+    if o.payload_bytes > MAX_PAYLOAD_BYTES {
+        let limit = format!("must be at most {MAX_PAYLOAD_BYTES} bytes");
+        return bad("--payload-bytes", o.payload_bytes as f64, &limit);
+    }
+    let steps = o.duration_s * (o.rate_hz + o.clock_hz + o.payload_hz);
     if steps > MAX_SCRIPTED_STEPS {
         let limit = format!(
-            "duration_s * (rate_hz + clock_hz) = {steps:e} messages per topic, more than \
+            "duration_s * (rate_hz + clock_hz + payload_hz) = {steps:e} messages per topic, more than \
              {MAX_SCRIPTED_STEPS:e}"
         );
         return bad("--duration-s", o.duration_s, &limit);
@@ -140,11 +160,23 @@ pub fn make_bag(o: &MakeOptions) -> Result<u64, BagError> {
         );
     }
     times.extend((0..=steps(o.rate_hz)).map(|k| (ns(o.start_time_s + k as f64 / o.rate_hz), 1)));
+    let payload = o.payload_bytes > 0 && o.payload_hz > 0.0;
+    if payload {
+        w.add_topic(PAYLOAD_TOPIC, "std_msgs/msg/UInt8MultiArray", Qos::VOLATILE)?;
+        times.extend(
+            (0..=steps(o.payload_hz)).map(|k| (ns(o.start_time_s + k as f64 / o.payload_hz), 2)),
+        );
+    }
     times.sort_unstable();
+    let mut noise = Noise(0x9E37_79B9_7F4A_7C15);
     for (t, what) in times {
         if let Some((signal, _)) = crate::interrupt::caught() {
             // The writer's guard removes the partial bag as `w` drops.
             return Err(BagError::Interrupted { signal });
+        }
+        if what == 2 {
+            w.write_raw(PAYLOAD_TOPIC, t, &noise.multi_array(o.payload_bytes))?;
+            continue;
         }
         let header = Header::new(Time::from_nanos(t as i64), frame.clone());
         if what == 0 {
@@ -189,6 +221,26 @@ pub fn make_bag(o: &MakeOptions) -> Result<u64, BagError> {
     let n = w.message_count();
     w.finish()?;
     Ok(n)
+}
+
+/// Seeded xorshift bytes: a payload no compressor shrinks, the same in every run.
+struct Noise(u64);
+
+impl Noise {
+    /// CDR of a `std_msgs/msg/UInt8MultiArray` (no dimensions) holding `n` noise bytes.
+    fn multi_array(&mut self, n: usize) -> Vec<u8> {
+        let mut v = vec![0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0];
+        v.extend_from_slice(&(n as u32).to_le_bytes());
+        v.reserve(n);
+        while v.len() < 16 + n {
+            self.0 ^= self.0 << 13;
+            self.0 ^= self.0 >> 7;
+            self.0 ^= self.0 << 17;
+            let take = (16 + n - v.len()).min(8);
+            v.extend_from_slice(&self.0.to_le_bytes()[..take]);
+        }
+        v
+    }
 }
 
 fn ns(t: f64) -> u64 {

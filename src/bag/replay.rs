@@ -214,24 +214,24 @@ fn normalize_type(t: &str) -> String {
 }
 
 fn decode<M: RosMessage>(
-    bag: &Bag,
+    path: &Path,
     topic: &str,
     index: usize,
     m: &super::RawMessage,
 ) -> Result<M, BagError> {
-    decode_named(bag, topic, index, m, M::TYPE_NAME)
+    decode_named(path, topic, index, m, M::TYPE_NAME)
 }
 
 /// [`decode`] into any type that decodes the ROS type `type_name` (a bounded input type).
 fn decode_named<M: serde::de::DeserializeOwned>(
-    bag: &Bag,
+    path: &Path,
     topic: &str,
     index: usize,
     m: &super::RawMessage,
     type_name: &'static str,
 ) -> Result<M, BagError> {
     crate::msgs::from_cdr_named(&m.data, type_name).map_err(|source| BagError::Decode {
-        path: bag.path.clone(),
+        path: path.to_path_buf(),
         topic: topic.to_string(),
         index,
         log_time_ns: m.log_time_ns,
@@ -259,7 +259,7 @@ fn is_input(remaps: &[(String, String)], bag_topic: &str) -> bool {
 
 /// Checks the bag's topics and decodes its inputs (before anything is written).
 fn events(
-    bag: &Bag,
+    bag: Bag,
     remaps: &[(String, String)],
     summary: &mut ReplaySummary,
 ) -> Result<Vec<(u64, Event)>, BagError> {
@@ -292,7 +292,11 @@ fn events(
     }
     let mut out = Vec::with_capacity(bag.messages.len());
     let mut index: BTreeMap<&str, usize> = BTreeMap::new();
-    for m in &bag.messages {
+    let path = bag.path.as_path();
+    // By value: each message's bytes are freed once decoded, so the raw messages and their
+    // events are not all held at once.
+    for m in bag.messages {
+        let m = &m;
         let Some(&name) = known.get(&m.topic) else {
             *summary.skipped.entry(m.topic.clone()).or_default() += 1;
             continue;
@@ -302,24 +306,24 @@ fn events(
         let (t, i) = (m.topic.as_str(), *i - 1);
         let event = match name {
             SOURCE => Event::Input(Input::Source(xy(
-                &decode::<PointStamped>(bag, t, i, m)?.point
+                &decode::<PointStamped>(path, t, i, m)?.point
             ))),
             DESTINATION => Event::Input(Input::Destination(xy(&decode::<PointStamped>(
-                bag, t, i, m,
+                path, t, i, m,
             )?
             .point))),
             EAVESDROPPERS => {
-                let p: PoseArrayInput = decode_named(bag, t, i, m, PoseArray::TYPE_NAME)?;
+                let p: PoseArrayInput = decode_named(path, t, i, m, PoseArray::TYPE_NAME)?;
                 Event::Input(p.to_input())
             }
             ODOMETRY => {
-                let o = decode::<Odometry>(bag, t, i, m)?;
+                let o = decode::<Odometry>(path, t, i, m)?;
                 Event::Input(Input::Odometry {
                     position: xy(&o.pose.pose.position),
                     velocity: Vector2::new(o.twist.twist.linear.x, o.twist.twist.linear.y),
                 })
             }
-            _ => Event::Clock(decode::<Clock>(bag, t, i, m)?.clock.as_secs_f64()),
+            _ => Event::Clock(decode::<Clock>(path, t, i, m)?.clock.as_secs_f64()),
         };
         *summary.read.entry(name.to_string()).or_default() += 1;
         out.push((m.log_time_ns, event));
@@ -468,7 +472,8 @@ pub fn replay(opts: &ReplayOptions) -> Result<ReplaySummary, BagError> {
         output: opts.output.clone(),
         ..ReplaySummary::default()
     };
-    let events = events(&bag, &opts.remaps, &mut summary)?;
+    let bag_path = bag.path.clone();
+    let events = events(bag, &opts.remaps, &mut summary)?;
     let mut writer = BagWriter::create(&opts.output, WriterOptions::default())?;
     for (name, ty, qos) in OUTPUT_TOPICS {
         writer.add_topic(name, ty, qos)?;
@@ -520,7 +525,7 @@ pub fn replay(opts: &ReplayOptions) -> Result<ReplaySummary, BagError> {
     if !started {
         return Err(BagError::Other(format!(
             "{}: no input message to start from (a bag with /clock needs at least one /clock)",
-            bag.path.display()
+            bag_path.display()
         )));
     }
     d.advance_to(f64::INFINITY, MAX_TRAILING_TICKS)?;

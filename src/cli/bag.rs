@@ -64,6 +64,13 @@ pub(super) struct MakeBagArgs {
     /// MCAP chunk compression.
     #[arg(long, value_enum, default_value = "zstd")]
     chunk_compression: crate::bag::writer::ChunkCompression,
+    /// Also a /payload topic (std_msgs/msg/UInt8MultiArray) of this many incompressible
+    /// bytes per message, which the node does not read: a bag that is mostly another sensor's.
+    #[arg(long, value_name = "BYTES", default_value_t = 0)]
+    payload_bytes: usize,
+    /// /payload messages per second.
+    #[arg(long, default_value_t = 10.0)]
+    payload_hz: f64,
 }
 
 fn bag_error(e: crate::bag::BagError) -> CliError {
@@ -119,6 +126,8 @@ pub(super) fn cmd_make_bag(a: MakeBagArgs) -> Result<(), CliError> {
     o.clock_hz = a.clock_hz;
     o.speed_mps = a.speed_mps;
     o.start_time_s = a.start_time_s;
+    o.payload_bytes = a.payload_bytes;
+    o.payload_hz = a.payload_hz;
     crate::interrupt::install();
     let n = crate::bag::make::make_bag(&o).map_err(bag_error)?;
     eprintln!("wrote {} ({n} messages)", a.output.display());

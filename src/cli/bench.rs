@@ -51,6 +51,10 @@ pub(super) struct BenchArgs {
     /// moved 100 m at 60 s (measured solve times on a simulated mission clock).
     #[arg(long)]
     anytime: bool,
+    /// Instead of the figures above: the peak resident memory of the node, of a plan of the
+    /// envelope's largest mission and of replays of a 1 GB bag, against their ceilings.
+    #[arg(long)]
+    memory: bool,
 }
 
 fn median(mut xs: Vec<f64>) -> f64 {
@@ -82,6 +86,9 @@ pub(super) fn cmd_bench(a: BenchArgs) -> Result<(), CliError> {
     if a.anytime {
         bench_anytime();
         return Ok(());
+    }
+    if a.memory {
+        return super::bench_memory::bench_memory();
     }
     let repeats = a.repeats.max(1);
     outln!("cold plans (proposed design, converged to tolerance), median of {repeats}:");

@@ -35,6 +35,7 @@ macro_rules! out {
 
 mod bag;
 mod bench;
+mod bench_memory;
 mod error;
 mod paper;
 mod params;
