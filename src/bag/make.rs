@@ -13,6 +13,7 @@ use crate::model::Scenario;
 use crate::msgs::builtin_interfaces::Time;
 use crate::msgs::geometry_msgs::{Point, PointStamped, Pose, PoseArray, Quaternion};
 use crate::msgs::rosgraph_msgs::Clock;
+use crate::msgs::sensor_msgs::CompressedImage;
 use crate::msgs::std_msgs::Header;
 use crate::msgs::RosMessage;
 
@@ -50,8 +51,9 @@ pub struct MakeOptions {
     pub payload_hz: f64,
 }
 
-/// A topic the node does not read, of incompressible bytes (`std_msgs/msg/UInt8MultiArray`).
-pub const PAYLOAD_TOPIC: &str = "/payload";
+/// A topic the node does not read: a camera's images, of incompressible bytes
+/// (`sensor_msgs/msg/CompressedImage`).
+pub const PAYLOAD_TOPIC: &str = "/camera/image/compressed";
 
 /// Largest `payload_bytes`, bytes (a chunk holds whole messages; see `limits`).
 pub const MAX_PAYLOAD_BYTES: usize = 16 << 20;
@@ -162,7 +164,7 @@ pub fn make_bag(o: &MakeOptions) -> Result<u64, BagError> {
     times.extend((0..=steps(o.rate_hz)).map(|k| (ns(o.start_time_s + k as f64 / o.rate_hz), 1)));
     let payload = o.payload_bytes > 0 && o.payload_hz > 0.0;
     if payload {
-        w.add_topic(PAYLOAD_TOPIC, "std_msgs/msg/UInt8MultiArray", Qos::VOLATILE)?;
+        w.add_topic(PAYLOAD_TOPIC, CompressedImage::TYPE_NAME, Qos::VOLATILE)?;
         times.extend(
             (0..=steps(o.payload_hz)).map(|k| (ns(o.start_time_s + k as f64 / o.payload_hz), 2)),
         );
@@ -174,11 +176,16 @@ pub fn make_bag(o: &MakeOptions) -> Result<u64, BagError> {
             // The writer's guard removes the partial bag as `w` drops.
             return Err(BagError::Interrupted { signal });
         }
+        let header = Header::new(Time::from_nanos(t as i64), frame.clone());
         if what == 2 {
-            w.write_raw(PAYLOAD_TOPIC, t, &noise.multi_array(o.payload_bytes))?;
+            let image = CompressedImage {
+                header,
+                format: "jpeg".into(),
+                data: noise.bytes(o.payload_bytes),
+            };
+            w.write(PAYLOAD_TOPIC, t, &image)?;
             continue;
         }
-        let header = Header::new(Time::from_nanos(t as i64), frame.clone());
         if what == 0 {
             w.write(
                 CLOCK,
@@ -227,16 +234,14 @@ pub fn make_bag(o: &MakeOptions) -> Result<u64, BagError> {
 struct Noise(u64);
 
 impl Noise {
-    /// CDR of a `std_msgs/msg/UInt8MultiArray` (no dimensions) holding `n` noise bytes.
-    fn multi_array(&mut self, n: usize) -> Vec<u8> {
-        let mut v = vec![0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0];
-        v.extend_from_slice(&(n as u32).to_le_bytes());
-        v.reserve(n);
-        while v.len() < 16 + n {
+    /// `n` noise bytes.
+    fn bytes(&mut self, n: usize) -> Vec<u8> {
+        let mut v = Vec::with_capacity(n);
+        while v.len() < n {
             self.0 ^= self.0 << 13;
             self.0 ^= self.0 >> 7;
             self.0 ^= self.0 << 17;
-            let take = (16 + n - v.len()).min(8);
+            let take = (n - v.len()).min(8);
             v.extend_from_slice(&self.0.to_le_bytes()[..take]);
         }
         v

@@ -64,11 +64,12 @@ pub(super) struct MakeBagArgs {
     /// MCAP chunk compression.
     #[arg(long, value_enum, default_value = "zstd")]
     chunk_compression: crate::bag::writer::ChunkCompression,
-    /// Also a /payload topic (std_msgs/msg/UInt8MultiArray) of this many incompressible
-    /// bytes per message, which the node does not read: a bag that is mostly another sensor's.
+    /// Also /camera/image/compressed (sensor_msgs/msg/CompressedImage), this many
+    /// incompressible bytes per image, which the node does not read: a bag that is mostly
+    /// another sensor's.
     #[arg(long, value_name = "BYTES", default_value_t = 0)]
     payload_bytes: usize,
-    /// /payload messages per second.
+    /// Images per second (with --payload-bytes).
     #[arg(long, default_value_t = 10.0)]
     payload_hz: f64,
 }

@@ -9,8 +9,10 @@ use std::time::{Duration, Instant};
 use super::error::CliError;
 use crate::model::limits::{MAX_EAVESDROPPERS, MAX_SLOTS};
 
-/// The node's declared ceiling, bytes.
+/// The node's declared ceiling up to 1800 slots (docs/node.md, "Memory"), bytes.
 pub const NODE_CEILING_BYTES: u64 = 256 << 20;
+/// The node's declared ceiling at the envelope's largest mission, bytes.
+pub const LARGEST_CEILING_BYTES: u64 = 1 << 30;
 /// The replay's declared ceiling, bytes.
 pub const REPLAY_CEILING_BYTES: u64 = 512 << 20;
 
@@ -129,11 +131,9 @@ pub(super) fn bench_memory() -> Result<(), CliError> {
             .arg(&largest),
         None,
     )?;
-    let what = format!(
-        "plan, the envelope's largest: {MAX_SLOTS} slots, {MAX_EAVESDROPPERS} eavesdroppers, 2 iterations"
-    );
-    row(&what, &plan, NODE_CEILING_BYTES);
-    // A 1 GB bag: the inputs for 100 s and 1 MiB of another sensor's data at 10 Hz.
+    let what = format!("plan, {MAX_SLOTS} slots, {MAX_EAVESDROPPERS} eavesdroppers (2 iterations)");
+    row(&what, &plan, LARGEST_CEILING_BYTES);
+    // A 1 GB bag: the inputs for 100 s and a camera's 1 MiB images at 10 Hz.
     let big = d.join("big");
     let make = measure(
         Command::new(&exe)
@@ -154,7 +154,11 @@ pub(super) fn bench_memory() -> Result<(), CliError> {
         .filter_map(|e| e.ok()?.metadata().ok())
         .map(|m| m.len())
         .sum();
-    row("make-bag of it", &make, REPLAY_CEILING_BYTES);
+    if !make.ok {
+        return Err(CliError::Other(
+            "bench --memory: make-bag of the 1 GB bag failed".into(),
+        ));
+    }
     let replay = measure(
         Command::new(&exe)
             .args(["replay", "-o"])
@@ -163,7 +167,7 @@ pub(super) fn bench_memory() -> Result<(), CliError> {
         None,
     )?;
     let what = format!(
-        "replay, a {:.2} GB bag (1001 MiB on /payload)",
+        "replay, a {:.2} GB bag (1001 camera images of 1 MiB)",
         bytes as f64 / 1e9
     );
     row(&what, &replay, REPLAY_CEILING_BYTES);

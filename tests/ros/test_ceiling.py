@@ -63,8 +63,9 @@ def test_bombs_on_every_input_topic_are_refused_within_the_ceiling(ros):
             (PointStamped, "relay/destination", header_claiming(HUGE, bytes(24))),
             (PoseArray, "relay/eavesdroppers", header_map() + struct.pack("<I", HUGE) + bytes(56)),
             (Odometry, "relay/uav/odometry", header_map() + struct.pack("<I", HUGE) + bytes(64)),
-            # Every pose present: counted, not kept, and refused by its count.
-            (PoseArray, "relay/eavesdroppers", header_map() + struct.pack("<I", 16000) + bytes(16000 * 56)),
+            # Every pose present (after the 4 bytes that align them to 8): counted, not kept,
+            # and refused by its count.
+            (PoseArray, "relay/eavesdroppers", header_map() + struct.pack("<I", 16000) + bytes(4 + 16000 * 56)),
         ]
         for ty, topic, data in bombs:
             pub = ros.create_publisher(ty, ns + "/" + topic, reliable)
@@ -74,7 +75,7 @@ def test_bombs_on_every_input_topic_are_refused_within_the_ceiling(ros):
         # Larger than any sample the node reassembles (1 MiB): dropped by its DDS reader.
         big = ros.create_publisher(PoseArray, ns + "/relay/eavesdroppers", QoSProfile(depth=1, reliability=ReliabilityPolicy.BEST_EFFORT))
         for _ in range(3):
-            big.publish(header_map() + struct.pack("<I", 40000) + bytes(40000 * 56))
+            big.publish(header_map() + struct.pack("<I", 40000) + bytes(4 + 40000 * 56))
             spin_until(ros, lambda: False, 0.3)
         spin_until(ros, lambda: False, 2.0)
         assert node.proc.poll() is None, node.text()
