@@ -1,5 +1,5 @@
 //! Mutation fuzzing of every door that reads outside bytes: the CDR decoders of the node's
-//! inputs and parameter services, the parameter-file parser, the bag readers (MCAP and
+//! inputs, parameter services and lifecycle `change_state` requests, the parameter-file parser, the bag readers (MCAP and
 //! SQLite3) and the node's mission state file. Each target starts from the seed corpus in `tests/fuzz/corpus/` (regenerated
 //! by `cargo test --release --test fuzz -- --ignored write_corpus`), applies random byte
 //! mutations, and requires a value or a clear error: never a panic, and nothing accepted
@@ -20,6 +20,7 @@ use relay_planner::bag::{open, BagError};
 use relay_planner::engine::state::MissionState;
 use relay_planner::engine::{fallback, Engine};
 use relay_planner::msgs::geometry_msgs::{Point, PointStamped, Pose, PoseArray, Quaternion};
+use relay_planner::msgs::lifecycle_msgs::{ChangeStateRequest, Transition};
 use relay_planner::msgs::nav_msgs::Odometry;
 use relay_planner::msgs::rosgraph_msgs::Clock;
 use relay_planner::msgs::std_msgs::Header;
@@ -168,6 +169,7 @@ fn decode_as(name: &str, bytes: &[u8]) -> bool {
         "odometry" => Odometry::decode_cdr(bytes).is_ok(),
         "clock" => Clock::decode_cdr(bytes).is_ok(),
         "trigger_request" => TriggerRequest::decode_cdr(bytes).is_ok(),
+        "change_state" => decode_service::<ChangeStateRequest>(bytes).is_some(),
         "get_parameters" => decode_service::<GetParametersRequest>(bytes).is_some(),
         "list_parameters" => decode_service::<ListParametersRequest>(bytes).is_some(),
         "describe_parameters" => decode_service::<DescribeParametersRequest>(bytes).is_some(),
@@ -549,6 +551,15 @@ fn write_corpus() {
     );
     let names = vec!["horizon_s".to_string(), "eavesdroppers_xy_m".to_string()];
     let ser = |v: &dyn erased::Cdr| v.bytes();
+    put(
+        "change_state",
+        ser(&ChangeStateRequest {
+            transition: Transition {
+                id: 1,
+                label: "configure".into(),
+            },
+        }),
+    );
     put(
         "get_parameters",
         ser(&GetParametersRequest {
