@@ -105,20 +105,27 @@ def test_setpoints_only_while_active_and_the_bond(ros):
     node = managed("/lc2")
     fqn = "/lc2/relay_planner"
     try:
-        setpoints, bonds, rosout, diags = [], [], [], []
+        setpoints, bonds, rosout, diags, events = [], [], [], [], []
         ros.create_subscription(SlotSetpoint, "/lc2/relay/setpoint", lambda m: setpoints.append((time.time(), m)), 10)
+        ros.create_subscription(TransitionEvent, f"{fqn}/transition_event", lambda m: events.append((time.time(), m)), 10)
         ros.create_subscription(Status, "/lc2/bond", lambda m: bonds.append((time.time(), m)), 10)
         ros.create_subscription(Log, "/rosout", rosout.append, 100)
         ros.create_subscription(DiagnosticArray, "/diagnostics", diags.append, 10)
         assert change(ros, fqn, "configure"), node.text()
         spin_until(ros, lambda: False, 2.5)
         assert setpoints == [] and bonds == [], "inactive: no setpoints, no bond"
-        t_activate = time.time()
+        t_call = time.time()
         assert change(ros, fqn, "activate")
         assert spin_until(ros, lambda: setpoints, 10), node.text()
-        first = setpoints[0][0] - t_activate
+        active = lambda: [t for t, e in events if e.goal_state.label == "active"]
+        assert spin_until(ros, active, 5), [(e.start_state.label, e.goal_state.label) for _, e in events]
+        # From the event that says the node is active (rcl leaves its timestamp 0, so its
+        # arrival): the service call itself can stall a few seconds on Fast DDS's first
+        # request after discovery.
+        t_active = min(active())
+        first = setpoints[0][0] - t_active
         # The quick plan fits in a slot (1 s) and slot 1 begins when it is ready.
-        assert first < 1.5, f"first setpoint {first:.2f} s after activate"
+        assert t_call - 0.1 < t_active and first < 1.5, f"first setpoint {first:.2f} s after activate"
         spin_until(ros, lambda: len(bonds) >= 20, 5)
         beats = [(t, m) for t, m in bonds]
         assert beats and all(m.id == "relay_planner" and m.active for _, m in beats)
