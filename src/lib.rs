@@ -6,7 +6,8 @@
 //! [`params`] (the parameters); above it [`engine`], the pure replanning state machine; on
 //! top the doors: [`ros`] (the node) with [`ros_args`] and [`msgs`] (the wire types),
 //! [`bag`] (rosbag2 replay), [`cli`] (the subcommands) with [`bench`](mod@bench),
-//! [`output`], [`plot`] and [`profile`].
+//! [`output`], [`plot`] and [`profile`]; beside them all, [`error_chain`] (how an error
+//! and its causes are printed, each once).
 
 // Slot loops index several per-slot arrays (positions, powers, lambda) by the paper's slot
 // index, as its equations do; an iterator over one of them would hide that.
@@ -17,6 +18,7 @@ pub mod bench;
 pub mod cli;
 pub mod conic;
 pub mod engine;
+pub mod error_chain;
 pub mod interrupt;
 pub mod model;
 pub mod msgs;

@@ -296,16 +296,16 @@ pub fn human_summary(report: &PlanReport) -> String {
 #[derive(Debug, Error)]
 pub enum OutputError {
     /// Creating the directory or writing, syncing or renaming a file failed.
-    #[error("cannot write {}: {source}", path.display())]
+    #[error("cannot write {}", path.display())]
     Io { path: PathBuf, source: io::Error },
     /// The report could not be serialised.
-    #[error("cannot serialise {}: {source}", path.display())]
+    #[error("cannot serialise {}", path.display())]
     Json {
         path: PathBuf,
         source: serde_json::Error,
     },
     /// A figure could not be drawn.
-    #[error("cannot draw {}: {source}", path.display())]
+    #[error("cannot draw {}", path.display())]
     Plot { path: PathBuf, source: PlotError },
 }
 

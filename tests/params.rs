@@ -4,6 +4,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use nalgebra::Vector2;
+use relay_planner::error_chain::text;
 use relay_planner::model::Scenario;
 use relay_planner::params::*;
 
@@ -35,7 +36,7 @@ fn write_temp(text: &str) -> tempfile::NamedTempFile {
 fn error_of(body: &str) -> String {
     match parse_scenario(&node_file(body), "test.yaml") {
         Ok(s) => panic!("{body:?} was accepted: {s:?}"),
-        Err(e) => e.to_string(),
+        Err(e) => text(&e),
     }
 }
 
@@ -296,9 +297,7 @@ fn wrong_type_is_rejected() {
 #[test]
 fn yaml_syntax_error_names_the_file() {
     let file = write_temp("relay_planner:\n  ros__parameters:\n    slot_s: [1.0, 2.0\n");
-    let message = load_scenario(file.path())
-        .expect_err("syntax error")
-        .to_string();
+    let message = text(&load_scenario(file.path()).expect_err("syntax error"));
     assert_mentions(
         &message,
         &[&file.path().display().to_string(), "YAML", "line"],
@@ -311,15 +310,13 @@ fn missing_file_names_the_path() {
     let path = dir.path().join("absent.yaml");
     let error = load_scenario(&path).expect_err("missing file");
     assert!(matches!(error, ParamsError::Io { .. }));
-    assert_mentions(&error.to_string(), &[&path.display().to_string()]);
+    assert_mentions(&text(&error), &[&path.display().to_string()]);
 }
 
 #[test]
 fn errors_from_a_file_name_the_file() {
     let file = write_temp(&node_file("slot_s: -1.0"));
-    let message = load_scenario(file.path())
-        .expect_err("bad slot")
-        .to_string();
+    let message = text(&load_scenario(file.path()).expect_err("bad slot"));
     assert_mentions(
         &message,
         &[&file.path().display().to_string(), "slot_s", "-1.0"],
@@ -328,17 +325,17 @@ fn errors_from_a_file_name_the_file() {
 
 #[test]
 fn file_without_a_section_for_the_node_is_rejected() {
-    let message = parse_scenario("other_node:\n  ros__parameters:\n    x: 1\n", "o.yaml")
-        .expect_err("no section")
-        .to_string();
+    let message = text(
+        &parse_scenario("other_node:\n  ros__parameters:\n    x: 1\n", "o.yaml")
+            .expect_err("no section"),
+    );
     assert_mentions(&message, &["o.yaml", "relay_planner", "other_node"]);
-    let message = parse_scenario("", "empty.yaml")
-        .expect_err("empty")
-        .to_string();
+    let message = text(&parse_scenario("", "empty.yaml").expect_err("empty"));
     assert_mentions(&message, &["empty.yaml", "relay_planner"]);
-    let message = parse_scenario("relay_planner:\n  ros__parameters: 3\n", "b.yaml")
-        .expect_err("not a mapping")
-        .to_string();
+    let message = text(
+        &parse_scenario("relay_planner:\n  ros__parameters: 3\n", "b.yaml")
+            .expect_err("not a mapping"),
+    );
     assert_mentions(&message, &["b.yaml", "ros__parameters"]);
 }
 
@@ -504,9 +501,7 @@ fn overrides_are_validated_together() {
     let s = apply_overrides(&Scenario::paper(), &overrides).expect("valid together");
     assert_eq!(s.slots(), 201);
     let bad = [("slot_s".to_owned(), parse_param_value("-2"))];
-    let message = apply_overrides(&Scenario::paper(), &bad)
-        .expect_err("negative")
-        .to_string();
+    let message = text(&apply_overrides(&Scenario::paper(), &bad).expect_err("negative"));
     assert_mentions(&message, &["slot_s", "-2.0", "from 0.01 to 60"]);
 }
 

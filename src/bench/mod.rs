@@ -24,13 +24,13 @@ use crate::planner::{
 pub enum BenchError {
     #[error(transparent)]
     Params(#[from] ParamsError),
-    #[error("{what}: {source}")]
+    #[error("{what}")]
     Plan {
         what: String,
         #[source]
         source: PlanError,
     },
-    #[error("{path}: {source}")]
+    #[error("{path}")]
     Io {
         path: PathBuf,
         #[source]

@@ -66,10 +66,6 @@ pub(super) struct MakeBagArgs {
     chunk_compression: crate::bag::writer::ChunkCompression,
 }
 
-fn bag_error(e: crate::bag::BagError) -> CliError {
-    CliError::Other(e.to_string())
-}
-
 pub(super) fn cmd_replay(a: ReplayArgs) -> Result<(), CliError> {
     let scenario = match &a.params {
         Some(p) => load_scenario(p)?,
@@ -79,8 +75,7 @@ pub(super) fn cmd_replay(a: ReplayArgs) -> Result<(), CliError> {
         .topics_remap
         .iter()
         .map(|r| crate::bag::replay::parse_remap(r))
-        .collect::<Result<Vec<_>, _>>()
-        .map_err(bag_error)?;
+        .collect::<Result<Vec<_>, _>>()?;
     let output = a.output.clone().unwrap_or_else(|| {
         let name = a.input.file_stem().unwrap_or_default().to_string_lossy();
         a.input.with_file_name(format!("{name}_replay"))
@@ -93,8 +88,7 @@ pub(super) fn cmd_replay(a: ReplayArgs) -> Result<(), CliError> {
         remaps,
         dump_json: a.dump_json,
         verbose: a.verbose,
-    })
-    .map_err(bag_error)?;
+    })?;
     for (topic, n) in &summary.skipped {
         eprintln!("warning: skipped unknown topic {topic} ({n} messages)");
     }
@@ -120,7 +114,7 @@ pub(super) fn cmd_make_bag(a: MakeBagArgs) -> Result<(), CliError> {
     o.speed_mps = a.speed_mps;
     o.start_time_s = a.start_time_s;
     crate::interrupt::install();
-    let n = crate::bag::make::make_bag(&o).map_err(bag_error)?;
+    let n = crate::bag::make::make_bag(&o)?;
     eprintln!("wrote {} ({n} messages)", a.output.display());
     Ok(())
 }

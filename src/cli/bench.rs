@@ -297,8 +297,7 @@ fn bench_replan(iterations: Option<u32>) -> Result<(), CliError> {
         "ratio"
     );
     for at in [10, 100] {
-        let r = crate::bench::warm_replan(&s, at, 100.0, cap)
-            .map_err(|e| CliError::Other(e.to_string()))?;
+        let r = crate::bench::warm_replan(&s, at, 100.0, cap)?;
         outln!(
             "{:>8} {:>10} {:>12.3} {:>8} {:>12.3} {:>12.3} {:>12.3} {:>8.4}  {}",
             r.at_slot,
@@ -317,7 +316,7 @@ fn bench_replan(iterations: Option<u32>) -> Result<(), CliError> {
 
 /// The default design against plain Algorithm 1 and DCF/wo on every scenario of `dir`.
 fn bench_scenarios(dir: &Path, jobs: usize) -> Result<(), CliError> {
-    let files = crate::bench::scenario_files(dir).map_err(|e| CliError::Other(e.to_string()))?;
+    let files = crate::bench::scenario_files(dir)?;
     outln!(
         "{} scenarios of {}: default design vs plain Algorithm 1 (joint_step: false) and DCF/wo",
         files.len(),
@@ -349,8 +348,7 @@ fn bench_scenarios(dir: &Path, jobs: usize) -> Result<(), CliError> {
             r.algorithm1_time_s
         );
     };
-    let rows = crate::bench::compare_scenarios(&files, jobs, &print)
-        .map_err(|e| CliError::Other(e.to_string()))?;
+    let rows = crate::bench::compare_scenarios(&files, jobs, &print)?;
     // A scenario where no design has any secrecy (0 / 0) has no ratio.
     let ratios: Vec<f64> = rows
         .iter()

@@ -41,6 +41,8 @@ mod params;
 mod plan;
 
 pub use error::CliError;
+
+use crate::error_chain::Chain;
 pub use paper::PAPER_TABLE;
 
 #[derive(Debug, Parser)]
@@ -77,13 +79,13 @@ enum Command {
     MakeBag(bag::MakeBagArgs),
 }
 
-/// Runs the command line; errors are printed with their causes.
+/// Runs the command line; errors are printed with their causes ([`Chain`]).
 pub fn main() -> std::process::ExitCode {
     let args: Vec<String> = std::env::args().collect();
     let ros = match crate::ros_args::parse(args.get(1..).unwrap_or_default()) {
         Ok(r) => r,
         Err(e) => {
-            eprintln!("error: {e}");
+            eprintln!("error: {}", Chain(&e));
             return std::process::ExitCode::FAILURE;
         }
     };
@@ -94,21 +96,14 @@ pub fn main() -> std::process::ExitCode {
     clap_args.extend(ros.user_args.iter().cloned());
     let cli = Cli::parse_from(clap_args);
     let result = match cli.command {
-        None | Some(Command::Node) => {
-            crate::ros::run(ros).map_err(|e| CliError::Other(e.to_string()))
-        }
+        None | Some(Command::Node) => crate::ros::run(ros).map_err(CliError::from),
         Some(command) => run(command),
     };
     match result {
         Ok(()) => std::process::ExitCode::SUCCESS,
         Err(e) => {
-            let mut msg = format!("error: {e}");
-            let mut src = std::error::Error::source(&e);
-            while let Some(s) = src {
-                msg.push_str(&format!("\n  caused by: {s}"));
-                src = s.source();
-            }
-            eprintln!("{msg}");
+            // One line: this layer's words, then each cause once.
+            eprintln!("error: {}", Chain(&e));
             match crate::interrupt::caught() {
                 // As a shell reports a process a signal ended.
                 Some((_, signal)) => std::process::ExitCode::from(128 + signal as u8),

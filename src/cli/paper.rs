@@ -184,10 +184,7 @@ pub(super) fn cmd_sweep(a: SweepArgs) -> Result<(), CliError> {
     }
     bar.finish_and_clear();
     if a.json {
-        outln!(
-            "{}",
-            serde_json::to_string(&rows).map_err(|e| CliError::Other(e.to_string()))?
-        );
+        outln!("{}", serde_json::to_string(&rows)?);
     } else {
         outln!(
             "SEE (kbit/J) vs source power budget, T = {} s",
@@ -207,8 +204,8 @@ pub(super) fn cmd_sweep(a: SweepArgs) -> Result<(), CliError> {
     }
     if let Some(dir) = &a.out {
         let title = format!("SEE versus source power budget, T = {} s", base.horizon_s);
-        let svg = power_sweep_svg(&rows, &title).map_err(|e| CliError::Other(e.to_string()))?;
-        let json = serde_json::to_vec_pretty(&rows).map_err(|e| CliError::Other(e.to_string()))?;
+        let svg = power_sweep_svg(&rows, &title)?;
+        let json = serde_json::to_vec_pretty(&rows)?;
         std::fs::create_dir_all(dir).map_err(|source| CliError::Io {
             path: dir.clone(),
             source,

@@ -141,10 +141,7 @@ pub(super) fn cmd_plan(a: PlanArgs) -> Result<(), CliError> {
         write_outputs(dir, &report, &s, &out.plan, &out.evaluation)?;
     }
     if a.json {
-        outln!(
-            "{}",
-            serde_json::to_string(&report).map_err(|e| CliError::Other(e.to_string()))?
-        );
+        outln!("{}", serde_json::to_string(&report)?);
     } else {
         out!("{}", human_summary(&report));
         outln!("start:       {}", out.start);

@@ -70,7 +70,8 @@ impl Engine {
         let mut s = self.wanted.clone();
         let checked = crate::params::set_parameter(&mut s, name, &value);
         if let Err(e) = checked {
-            self.reject(now_s, &format!("parameter {name}"), e.to_string(), out);
+            let reason = crate::error_chain::text(&e);
+            self.reject(now_s, &format!("parameter {name}"), reason, out);
             return;
         }
         let changed = s != self.wanted;
@@ -446,7 +447,7 @@ impl Engine {
         if let Err(e) = crate::params::validate_scenario(&s) {
             out.push(Output::Log(
                 Level::Error,
-                format!("new mission refused: {e}"),
+                format!("new mission refused: {}", crate::error_chain::Chain(&e)),
             ));
             return;
         }

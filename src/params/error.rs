@@ -10,15 +10,18 @@ use super::ParamValue;
 /// Why a parameter, a scenario or a parameter file was rejected.
 ///
 /// The messages are meant for the user as they are: they name the file (when there is
-/// one), the parameter, the offending value and the rule it breaks.
+/// one), the parameter, the offending value and the rule it breaks. A variant with a cause
+/// (a file's I/O or YAML error, the error located in a file) says only its own part; the
+/// cause is its `source()`, printed after it by [`crate::error_chain::Chain`].
 #[derive(Debug, Error)]
 pub enum ParamsError {
     /// The parameter file could not be read.
-    #[error("{}: cannot read parameter file: {error}", path.display())]
+    #[error("{}: cannot read parameter file", path.display())]
     Io {
         /// The file as given.
         path: PathBuf,
         /// The underlying I/O error.
+        #[source]
         error: std::io::Error,
     },
     /// The parameter file is larger than any parameter file.
@@ -32,11 +35,12 @@ pub enum ParamsError {
         limit: u64,
     },
     /// The text is not valid YAML (syntax error, duplicate key, ...).
-    #[error("{origin}: invalid YAML: {error}")]
+    #[error("{origin}: invalid YAML")]
     Yaml {
         /// The file name or other origin of the text.
         origin: String,
         /// The parser's error, with line and column.
+        #[source]
         error: serde_yaml_ng::Error,
     },
     /// Valid YAML that is not a ROS 2 parameter file for this node.
@@ -84,11 +88,12 @@ pub enum ParamsError {
         reason: String,
     },
     /// An error about a parameter, located in a file.
-    #[error("{origin}: {error}")]
+    #[error("{origin}")]
     InFile {
         /// The file name or other origin of the text.
         origin: String,
         /// The error itself.
+        #[source]
         error: Box<ParamsError>,
     },
 }

@@ -24,9 +24,7 @@ fn too_many_eavesdroppers_are_refused_with_the_count_and_the_limit() {
     s.eavesdroppers_xy_m = (0..10_000)
         .map(|k| Vector2::new(f64::from(k), -123.456_789))
         .collect();
-    let e = parse_scenario(&to_yaml(&s, NODE_NAME), "many")
-        .unwrap_err()
-        .to_string();
+    let e = crate::error_chain::text(&parse_scenario(&to_yaml(&s, NODE_NAME), "many").unwrap_err());
     assert!(
         e.contains("eavesdroppers_xy_m") && e.contains("10000") && e.contains("at most 64"),
         "{e}"

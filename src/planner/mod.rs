@@ -120,7 +120,7 @@ impl FromStr for Design {
 #[derive(Debug, Error)]
 pub enum PlanError {
     /// A subproblem solve failed where no fallback exists.
-    #[error("{step}: {source}")]
+    #[error("{step}")]
     Solver {
         step: &'static str,
         #[source]

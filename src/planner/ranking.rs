@@ -179,7 +179,7 @@ pub fn best_finished(
     for (i, (model, chain)) in chains.into_iter().enumerate() {
         match chain {
             Ok(chain) => order.push((i, model, chain)),
-            Err(e) => errors.push(format!("{model}: {e}")),
+            Err(e) => errors.push(format!("{model}: {}", crate::error_chain::Chain(&e))),
         }
     }
     // Best first, ties to the earlier model (a stable sort, in `outranked`'s order).
@@ -200,7 +200,10 @@ pub fn best_finished(
                     ..done
                 })
             }
-            Err(e) => errors.push(format!("fine, from {model}: {e}")),
+            Err(e) => errors.push(format!(
+                "fine, from {model}: {}",
+                crate::error_chain::Chain(&e)
+            )),
         }
     }
     Err(PlanError::NoValidPlan(errors.join("; ")))

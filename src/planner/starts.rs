@@ -8,6 +8,7 @@ use super::context::{Context, Iterate, Trajectory};
 use super::initial;
 use super::observe::Observer;
 use super::{Design, PlanError};
+use crate::error_chain::Chain;
 use crate::model::Scenario;
 
 /// A start of one run: its name, the iterate and the trajectory step it uses.
@@ -112,7 +113,7 @@ pub(super) fn best_of(
                     best = Some(r);
                 }
             }
-            Err(e) => errors.push(format!("{name}: {e}")),
+            Err(e) => errors.push(format!("{name}: {}", Chain(&e))),
         }
     }
     best.map(|b| Finished {
