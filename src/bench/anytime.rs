@@ -85,7 +85,7 @@ pub fn anytime_curve(s: &Scenario, move_at_s: f64, moved: Vec<Vector2<f64>>) -> 
 type Done = (
     f64,
     u64,
-    Result<Box<crate::planner::PlanOutcome>, String>,
+    Result<Box<crate::planner::PlanOutcome>, crate::engine::SolveError>,
     f64,
 );
 

@@ -82,7 +82,7 @@ pub enum SolveStatus {
 }
 
 /// Why a solve gave no usable point.
-#[derive(Debug, Error)]
+#[derive(Debug, Clone, PartialEq, Error)]
 pub enum ConicError {
     /// Clarabel rejected the problem data.
     #[error("solver setup failed: {0}")]

@@ -45,7 +45,8 @@ pub use ledger::{remaining_average_w, Ledger};
 pub use leg::{Leg, LegKind};
 pub use types::{
     mission_parameter_refusal, solve, solve_observed, ActivePlan, Diagnostics, EngineConfig, Input,
-    Level, Output, Rejection, Setpoint, SolveRequest, MISSION_PARAMETERS, NODE_PARAMETERS,
+    Level, Output, Rejection, Setpoint, SolveError, SolveRequest, MISSION_PARAMETERS,
+    NODE_PARAMETERS,
 };
 
 use crate::model::Scenario;

@@ -4,7 +4,8 @@
 
 use nalgebra::Vector2;
 
-use super::{fallback, ActivePlan, Engine, Leg, Level, Output};
+use super::{fallback, ActivePlan, Engine, Leg, Level, Output, SolveError};
+use crate::error_chain::Chain;
 use crate::model::validate::validate_with;
 use crate::model::{evaluate, Plan};
 use crate::planner::PlanOutcome;
@@ -143,7 +144,7 @@ impl Engine {
         &mut self,
         now_s: f64,
         id: u64,
-        result: Result<Box<PlanOutcome>, String>,
+        result: Result<Box<PlanOutcome>, SolveError>,
         solve_time_s: f64,
         out: &mut Vec<Output>,
     ) {
@@ -182,11 +183,12 @@ impl Engine {
         let outcome = match result {
             Ok(o) => o,
             Err(e) => {
-                self.diag.solver_status = format!("failed: {e}");
+                let why = Chain(&e);
+                self.diag.solver_status = format!("failed: {why}");
                 out.push(Output::Log(
                     Level::Error,
                     format!(
-                        "plan for '{}' failed: {e}; keeping the current plan",
+                        "plan for '{}' failed: {why}; keeping the current plan",
                         req.trigger
                     ),
                 ));

@@ -3,12 +3,14 @@
 //! and [`solve`], which runs a [`SolveRequest`] wherever the door chooses.
 
 use nalgebra::Vector2;
+use thiserror::Error;
 
 use super::ledger::Ledger;
 use super::leg::{self, Leg, LegKind};
 use crate::model::{Evaluation, Plan, Scenario};
 use crate::planner::{
-    plan_mission_capped, plan_mission_observed, Design, Mission, Observer, PlanOutcome, Silent,
+    plan_mission_capped, plan_mission_observed, Design, Mission, Observer, PlanError, PlanOutcome,
+    Silent,
 };
 
 /// Replanning settings (node parameters beside the scenario's).
@@ -89,9 +91,20 @@ pub enum Input {
     /// A requested solve ended.
     SolveFinished {
         id: u64,
-        result: Result<Box<PlanOutcome>, String>,
+        result: Result<Box<PlanOutcome>, SolveError>,
         solve_time_s: f64,
     },
+}
+
+/// Why a solve gave no plan (the engine keeps the plan in force and tries again later).
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum SolveError {
+    /// The planner found no plan: a subproblem's solver failed, or no start gave a valid plan.
+    #[error(transparent)]
+    Plan(#[from] PlanError),
+    /// The planner panicked; `what` is the panic's message.
+    #[error("the planner panicked ({what})")]
+    Panicked { what: String },
 }
 
 /// Everything a solve needs; [`solve`] runs it.
@@ -111,12 +124,15 @@ pub struct SolveRequest {
 
 /// Runs a request (blocking; deterministic). A panic in the planner is caught and returned
 /// as an error, so the caller keeps flying the current plan.
-pub fn solve(req: &SolveRequest) -> Result<Box<PlanOutcome>, String> {
+pub fn solve(req: &SolveRequest) -> Result<Box<PlanOutcome>, SolveError> {
     solve_observed(req, &Silent)
 }
 
 /// As [`solve`], watched by `obs`, which may stop it ([`Output::CancelSolve`]).
-pub fn solve_observed(req: &SolveRequest, obs: &dyn Observer) -> Result<Box<PlanOutcome>, String> {
+pub fn solve_observed(
+    req: &SolveRequest,
+    obs: &dyn Observer,
+) -> Result<Box<PlanOutcome>, SolveError> {
     let (s, m) = (&req.scenario, &req.mission);
     let run = || match req.leg.kind {
         LegKind::Quick => plan_mission_capped(s, m, leg::QUICK_COARSE_ITERATIONS, 0, obs),
@@ -128,14 +144,14 @@ pub fn solve_observed(req: &SolveRequest, obs: &dyn Observer) -> Result<Box<Plan
         }
     };
     match std::panic::catch_unwind(std::panic::AssertUnwindSafe(run)) {
-        Ok(result) => result.map(Box::new).map_err(|e| e.to_string()),
+        Ok(result) => result.map(Box::new).map_err(SolveError::from),
         Err(panic) => {
             let what = panic
                 .downcast_ref::<&str>()
                 .map(|s| s.to_string())
                 .or_else(|| panic.downcast_ref::<String>().cloned())
                 .unwrap_or_else(|| "unknown cause".into());
-            Err(format!("the planner panicked ({what})"))
+            Err(SolveError::Panicked { what })
         }
     }
 }

@@ -117,7 +117,7 @@ impl FromStr for Design {
 }
 
 /// Why no plan could be made.
-#[derive(Debug, Error)]
+#[derive(Debug, Clone, PartialEq, Error)]
 pub enum PlanError {
     /// A subproblem solve failed where no fallback exists.
     #[error("{step}")]

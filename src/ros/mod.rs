@@ -478,8 +478,11 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
             .map(|s| s.frame_id.clone())
             .unwrap_or_else(|_| "map".into())
     };
-    let (solve_tx, mut solve_rx) =
-        mpsc::unbounded_channel::<(u64, Result<Box<crate::planner::PlanOutcome>, String>, f64)>();
+    let (solve_tx, mut solve_rx) = mpsc::unbounded_channel::<(
+        u64,
+        Result<Box<crate::planner::PlanOutcome>, engine::SolveError>,
+        f64,
+    )>();
     // The stop flag of the solve in flight (one at a time), raised by `CancelSolve`.
     let mut solve_stop: Option<(u64, Arc<StopFlag>)> = None;
     let spawn_solve = |req: Box<SolveRequest>| {

@@ -2,7 +2,7 @@
 //! end and the next one; the same inputs give the same outputs; a planner's panic or stop.
 
 use nalgebra::Vector2;
-use relay_planner::engine::{Engine, EngineConfig, Input, Output};
+use relay_planner::engine::{Engine, EngineConfig, Input, Output, SolveError};
 use relay_planner::model::validate::validate_with;
 
 use crate::support::{drive, plans, replanning, requests, setpoints, short, start};
@@ -147,8 +147,16 @@ fn a_panic_in_the_planner_is_an_error_and_the_plan_keeps_flying() {
     req.mission.slots = usize::MAX / 4;
     req.warm = None;
     let result = relay_planner::engine::solve(&req);
-    let err = result.as_ref().err().cloned().unwrap_or_default();
+    let err = result
+        .as_ref()
+        .err()
+        .map(|e| e.to_string())
+        .unwrap_or_default();
     assert!(err.contains("panicked"), "{err}");
+    assert!(
+        matches!(result, Err(SolveError::Panicked { .. })),
+        "{result:?}"
+    );
     let before = e.current().cloned();
     let out = e.handle(
         1.6,

@@ -4,6 +4,7 @@
 use nalgebra::Vector2;
 use relay_planner::engine::{Engine, EngineConfig, Input, Output};
 use relay_planner::model::Scenario;
+use relay_planner::planner::PlanError;
 
 use crate::support::{drive, plans, replanning, requests, short, start};
 
@@ -47,7 +48,7 @@ fn failed_solves_and_bad_inputs_keep_the_current_plan() {
         2.5,
         Input::SolveFinished {
             id: req.id,
-            result: Err("solver failed".into()),
+            result: Err(PlanError::NoValidPlan("solver failed".into()).into()),
             solve_time_s: 0.1,
         },
     );
@@ -78,7 +79,7 @@ fn coalesced_triggers_keep_the_newest_reason_and_a_count() {
         1.5,
         Input::SolveFinished {
             id: first.id,
-            result: Err("no".into()),
+            result: Err(PlanError::NoValidPlan("no".into()).into()),
             solve_time_s: 0.1,
         },
     );
