@@ -13,17 +13,19 @@ use thiserror::Error;
 use super::{ActivePlan, Engine, EngineConfig, Ledger, Leg, Level, Output};
 use crate::model::validate::validate_with;
 use crate::model::{evaluate, Plan, Scenario};
+use crate::params::ParamsError;
 
 /// What the first field of a state file says it is.
 pub const FORMAT: &str = "relay_planner mission state";
 /// The layout this build reads and writes.
 pub const VERSION: u32 = 1;
 
-/// Why a state file was refused.
-#[derive(Debug, Error, PartialEq)]
+/// Why a state file was refused: one variant per check, naming the values that fail it.
+/// The messages of those that find the parts of a state at odds begin "inconsistent: ".
+#[derive(Debug, Error)]
 pub enum StateError {
-    #[error("not a relay_planner mission state ({0})")]
-    NotAState(String),
+    #[error("not a relay_planner mission state")]
+    NotAState(#[source] NotAState),
     #[error("state version {found}; this build reads version {VERSION}")]
     Version { found: String },
     #[error("written by node {written_by}, not by this node ({this_node})")]
@@ -40,8 +42,78 @@ pub enum StateError {
         saved: String,
         here: String,
     },
-    #[error("inconsistent: {0}")]
-    Inconsistent(String),
+    #[error("inconsistent: its scenario")]
+    Scenario(#[source] ParamsError),
+    #[error(
+        "inconsistent: its plan has {plan_slots} slots, its own scenario {scenario_slots} \
+         slots of {plan_slot_s} s (the mission's are {slot_s} s)"
+    )]
+    PlanSlots {
+        plan_slots: usize,
+        scenario_slots: usize,
+        plan_slot_s: f64,
+        slot_s: f64,
+    },
+    #[error(
+        "inconsistent: its plan covers slots {first_slot}..{last_slot}, the mission \
+         1..{mission_slots}"
+    )]
+    PlanCoverage {
+        first_slot: u32,
+        last_slot: usize,
+        mission_slots: u32,
+    },
+    #[error("inconsistent: last slot sent {last_sent} with a plan from slot {first_slot}")]
+    LastSent { last_sent: u32, first_slot: u32 },
+    /// The saved plan breaks (P1) or a limit of the live scenario (the first few, as text).
+    #[error("inconsistent: its plan breaks {}", .violations.join("; "))]
+    PlanBreaks { violations: Vec<String> },
+    #[error("inconsistent: its ledger {ledger:?} after {last_sent} slots")]
+    Ledger { ledger: Ledger, last_sent: u32 },
+    #[error(
+        "inconsistent: its relay buffer of {bits} bits at slot {first_slot} (at most \
+         {most_bits} bits)"
+    )]
+    RelayBuffer {
+        bits: f64,
+        first_slot: u32,
+        most_bits: f64,
+    },
+    #[error(
+        "inconsistent: its final velocity ({}, {}) m/s, over v_max_mps {v_max_mps}",
+        .velocity_mps.x,
+        .velocity_mps.y
+    )]
+    FinalVelocity {
+        velocity_mps: Vector2<f64>,
+        v_max_mps: f64,
+    },
+    #[error("inconsistent: plan id {plan_id} with the next plan id {next_plan_id}")]
+    PlanIds { plan_id: u32, next_plan_id: u32 },
+    #[error(
+        "inconsistent: {published} plans published, more than the {next_plan_id} plan ids \
+         given"
+    )]
+    PlansPublished { published: u32, next_plan_id: u32 },
+    #[error(
+        "inconsistent: its mission starts at {start_s} s, not between 0 and now ({now_s} s): \
+         another clock?"
+    )]
+    MissionStart { start_s: f64, now_s: f64 },
+    #[error("inconsistent: slot {last_sent} was sent, but now is slot {now_slot}: another clock?")]
+    SentAhead { last_sent: u32, now_slot: u32 },
+    #[error("inconsistent: marked complete, but now is slot {now_slot} of {mission_slots}")]
+    CompleteEarly { now_slot: u32, mission_slots: u32 },
+}
+
+/// Why a text is no mission state at all.
+#[derive(Debug, Error)]
+pub enum NotAState {
+    /// Not JSON, or JSON without a field of the layout.
+    #[error(transparent)]
+    Json(#[from] serde_json::Error),
+    #[error("no \"format\": \"{FORMAT}\"")]
+    NoFormat,
 }
 
 /// The plan in force, as saved (its evaluation is recomputed on resume).
@@ -91,12 +163,10 @@ impl MissionState {
 
     /// Parses a saved state; checks only that it is one, of this version.
     pub fn from_json(text: &str) -> Result<MissionState, StateError> {
-        let value: serde_json::Value =
-            serde_json::from_str(text).map_err(|e| StateError::NotAState(e.to_string()))?;
+        let not_a_state = |e: serde_json::Error| StateError::NotAState(e.into());
+        let value: serde_json::Value = serde_json::from_str(text).map_err(not_a_state)?;
         if value.get("format").and_then(|f| f.as_str()) != Some(FORMAT) {
-            return Err(StateError::NotAState(format!(
-                "no \"format\": \"{FORMAT}\""
-            )));
+            return Err(StateError::NotAState(NotAState::NoFormat));
         }
         let version = value.get("version");
         if version.and_then(|v| v.as_u64()) != Some(u64::from(VERSION)) {
@@ -104,7 +174,7 @@ impl MissionState {
                 found: version.map_or("missing".into(), |v| v.to_string()),
             });
         }
-        serde_json::from_value(value).map_err(|e| StateError::NotAState(e.to_string()))
+        serde_json::from_value(value).map_err(not_a_state)
     }
 }
 
@@ -284,31 +354,30 @@ fn check(
             });
         }
     }
-    let bad = |what: String| StateError::Inconsistent(what);
-    crate::params::validate_scenario(s).map_err(|e| bad(format!("its scenario: {e}")))?;
+    crate::params::validate_scenario(s).map_err(StateError::Scenario)?;
     let p = &state.plan;
     let mission_slots = s.slots() as u32;
     if p.scenario.slot_s != s.slot_s || p.scenario.slots() != p.plan.slots() {
-        return Err(bad(format!(
-            "its plan has {} slots, its own scenario {} slots of {} s (the mission's are {} s)",
-            p.plan.slots(),
-            p.scenario.slots(),
-            p.scenario.slot_s,
-            s.slot_s
-        )));
+        return Err(StateError::PlanSlots {
+            plan_slots: p.plan.slots(),
+            scenario_slots: p.scenario.slots(),
+            plan_slot_s: p.scenario.slot_s,
+            slot_s: s.slot_s,
+        });
     }
     let last_slot = (p.first_slot as usize + p.plan.slots()).saturating_sub(1);
     if p.first_slot == 0 || last_slot != mission_slots as usize {
-        return Err(bad(format!(
-            "its plan covers slots {}..{last_slot}, the mission 1..{mission_slots}",
-            p.first_slot
-        )));
+        return Err(StateError::PlanCoverage {
+            first_slot: p.first_slot,
+            last_slot,
+            mission_slots,
+        });
     }
     if state.last_setpoint_slot > mission_slots || state.last_setpoint_slot + 1 < p.first_slot {
-        return Err(bad(format!(
-            "last slot sent {} with a plan from slot {}",
-            state.last_setpoint_slot, p.first_slot
-        )));
+        return Err(StateError::LastSent {
+            last_sent: state.last_setpoint_slot,
+            first_slot: p.first_slot,
+        });
     }
     let mut violations: Vec<String> = validate_with(&p.scenario, &p.plan, given_final_velocity(p))
         .iter()
@@ -317,7 +386,7 @@ fn check(
         .collect();
     violations.truncate(3);
     if !violations.is_empty() {
-        return Err(bad(format!("its plan breaks {}", violations.join("; "))));
+        return Err(StateError::PlanBreaks { violations });
     }
     let f = &state.flown;
     let figures = [
@@ -332,61 +401,63 @@ fn check(
         || f.slots > state.last_setpoint_slot
         || f.flown_s > flown_most_s
     {
-        return Err(bad(format!(
-            "its ledger {f:?} after {} slots",
-            state.last_setpoint_slot
-        )));
+        return Err(StateError::Ledger {
+            ledger: *f,
+            last_sent: state.last_setpoint_slot,
+        });
     }
     // Bits the relay holds at the plan's start: at most what 64 bit/s/Hz (far above any
     // link here) could have brought in over the slots before it.
     let buffer_most = s.bandwidth_hz * f64::from(p.first_slot - 1) * s.slot_s * 64.0;
     let buffer = p.plan.initial_buffer_bits;
     if !(0.0..=buffer_most).contains(&buffer) {
-        return Err(bad(format!(
-            "its relay buffer of {buffer} bits at slot {} (at most {buffer_most} bits)",
-            p.first_slot
-        )));
+        return Err(StateError::RelayBuffer {
+            bits: buffer,
+            first_slot: p.first_slot,
+            most_bits: buffer_most,
+        });
     }
     if let Some(v) = state.final_velocity_mps {
         if !(v.x.is_finite() && v.y.is_finite() && v.norm() <= s.v_max_mps * (1.0 + 1e-9)) {
-            return Err(bad(format!(
-                "its final velocity ({}, {}) m/s, over v_max_mps {}",
-                v.x, v.y, s.v_max_mps
-            )));
+            return Err(StateError::FinalVelocity {
+                velocity_mps: v,
+                v_max_mps: s.v_max_mps,
+            });
         }
     }
     if p.plan_id == 0 || state.next_plan_id <= p.plan_id || state.next_plan_id == u32::MAX {
-        return Err(bad(format!(
-            "plan id {} with the next plan id {}",
-            p.plan_id, state.next_plan_id
-        )));
+        return Err(StateError::PlanIds {
+            plan_id: p.plan_id,
+            next_plan_id: state.next_plan_id,
+        });
     }
     if state.plans_published > state.next_plan_id {
-        return Err(bad(format!(
-            "{} plans published, more than the {} plan ids given",
-            state.plans_published, state.next_plan_id
-        )));
+        return Err(StateError::PlansPublished {
+            published: state.plans_published,
+            next_plan_id: state.next_plan_id,
+        });
     }
     let start = state.mission_start_s;
     if !(0.0..=crate::model::limits::MAX_TIME_S).contains(&start) || start > now_s {
-        return Err(bad(format!(
-            "its mission starts at {start} s, not between 0 and now ({now_s} s): another \
-             clock?"
-        )));
+        return Err(StateError::MissionStart {
+            start_s: start,
+            now_s,
+        });
     }
     // Slots on the saved mission's clock: what was sent cannot be ahead of now, and a
     // mission marked complete must be over.
     let now_slot = super::clock::slot_number(start, now_s, s.slot_s);
     if state.last_setpoint_slot > now_slot {
-        return Err(bad(format!(
-            "slot {} was sent, but now is slot {now_slot}: another clock?",
-            state.last_setpoint_slot
-        )));
+        return Err(StateError::SentAhead {
+            last_sent: state.last_setpoint_slot,
+            now_slot,
+        });
     }
     if state.complete && now_slot <= mission_slots {
-        return Err(bad(format!(
-            "marked complete, but now is slot {now_slot} of {mission_slots}"
-        )));
+        return Err(StateError::CompleteEarly {
+            now_slot,
+            mission_slots,
+        });
     }
     Ok(now_slot)
 }

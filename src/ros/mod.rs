@@ -71,6 +71,7 @@ use qos::{reliable, INPUT_QOS};
 use replan_service::replan_response;
 use sim_clock::clock_in_range;
 use solver_thread::{lower_this_thread_priority, StopFlag};
+pub use state_file::StateFileError;
 
 /// Why the node could not run.
 #[derive(Debug, Error)]
@@ -85,10 +86,11 @@ pub enum NodeError {
     Setup { what: String, detail: String },
     #[error("async runtime: {0}")]
     Runtime(#[from] std::io::Error),
-    #[error("state file {}: {reason}", path.display())]
+    #[error("state file {}", path.display())]
     StateFile {
         path: std::path::PathBuf,
-        reason: String,
+        #[source]
+        source: StateFileError,
     },
 }
 
@@ -231,7 +233,7 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
     // before anything is announced.
     let state_error = |path: &std::path::Path| {
         let path = path.to_path_buf();
-        move |reason| NodeError::StateFile { path, reason }
+        move |source| NodeError::StateFile { path, source }
     };
     let state_path = match state_file.as_str() {
         "" => None,
@@ -502,7 +504,7 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
             let (engine, out) = Engine::resume(&scenario, state, &full_name, now_s(sim_now))
                 .map_err(|e| NodeError::StateFile {
                     path: state_path.clone().unwrap_or_default(),
-                    reason: e.to_string(),
+                    source: e.into(),
                 })?;
             // The parameter services serve the resumed mission's values.
             if let Ok(mut live) = shared.lock() {

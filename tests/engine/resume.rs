@@ -97,10 +97,10 @@ fn a_state_of_another_node_mission_or_format_or_one_that_breaks_a_limit_is_refus
         assert!(matches!(err, StateError::NotAState(_)), "{text}: {err}");
     }
     let newer = state.to_json().replace("\"version\":1", "\"version\":2");
-    assert_eq!(
+    assert!(matches!(
         MissionState::from_json(&newer).unwrap_err(),
-        StateError::Version { found: "2".into() }
-    );
+        StateError::Version { found } if found == "2"
+    ));
     let text = state
         .to_json()
         .replace("\"version\":1", "\"version\":\"1\"");
