@@ -189,7 +189,7 @@ fn apply_set(req: &SetParametersRequest) {
                 validate_scenario(&next).expect("a set that was taken leaves a valid scenario");
                 s = next;
             }
-            Err(reason) => assert!(!reason.is_empty()),
+            Err(e) => assert!(!e.to_string().is_empty()),
         }
     }
 }

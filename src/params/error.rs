@@ -5,6 +5,7 @@ use std::path::PathBuf;
 
 use thiserror::Error;
 
+use super::value::format_double;
 use super::ParamValue;
 
 /// Why a parameter, a scenario or a parameter file was rejected.
@@ -68,6 +69,23 @@ pub enum ParamsError {
         expected: &'static str,
         /// The value as given.
         value: ParamValue,
+    },
+    /// A value outside the physics range of its parameter
+    /// ([`crate::model::limits::PHYSICS_RANGES`]).
+    #[error(
+        "parameter '{name}' = {}: must be from {} to {}",
+        format_double(*value),
+        format_double(*min),
+        format_double(*max)
+    )]
+    OutOfRange {
+        /// The parameter.
+        name: String,
+        /// The offending value.
+        value: f64,
+        /// The range, inclusive.
+        min: f64,
+        max: f64,
     },
     /// A value of the right type that breaks a rule.
     #[error("parameter '{name}' = {value}: {reason}")]

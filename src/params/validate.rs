@@ -44,15 +44,12 @@ fn finite_xy(name: &str, p: &Vector2<f64>) -> Result<(), ParamsError> {
 fn in_range(name: &str, x: f64) -> Result<(), ParamsError> {
     finite(name, x)?;
     match limits::physics_range(name) {
-        Some((lo, hi)) if !(lo..=hi).contains(&x) => Err(invalid(
-            name,
-            ParamValue::Double(x),
-            format!(
-                "must be from {} to {}",
-                format_double(lo),
-                format_double(hi)
-            ),
-        )),
+        Some((min, max)) if !(min..=max).contains(&x) => Err(ParamsError::OutOfRange {
+            name: name.to_owned(),
+            value: x,
+            min,
+            max,
+        }),
         _ => Ok(()),
     }
 }

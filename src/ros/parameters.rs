@@ -24,11 +24,13 @@ use ros2_client::{
     MessageTypeName, Name, Node, ParameterValue as RosValue, Publisher, QosProfile, ServiceMapping,
     ServiceTypeName,
 };
+use thiserror::Error;
 use tokio::sync::mpsc::UnboundedSender;
 
 use crate::engine::{mission_parameter_refusal, MISSION_PARAMETERS};
+use crate::error_chain::Chain;
 use crate::model::Scenario;
-use crate::params::{self, Bounds, ParamValue, STATE_FILE};
+use crate::params::{self, Bounds, ParamValue, ParamsError, STATE_FILE};
 
 /// The one node parameter that is not part of the scenario.
 pub const USE_SIM_TIME: &str = "use_sim_time";
@@ -41,6 +43,32 @@ pub const WHOLE_SCENARIO: &str = "; every set is validated with the whole scenar
 
 /// `rcl_interfaces/msg/ParameterType` of "not set".
 const NOT_SET: u8 = ParameterType::NotSet as u8;
+
+/// Why a parameter set is refused; its response's reason is the error's [`Chain`].
+#[derive(Debug, Error)]
+pub enum SetError {
+    /// A parameter read at start-up only (`what` it chooses, an `example` value).
+    #[error(
+        "parameter '{name}' is read only: {what} is chosen at start-up (-p {name}:={example} \
+         or a parameter file)"
+    )]
+    ReadOnly {
+        name: &'static str,
+        what: &'static str,
+        example: &'static str,
+    },
+    #[error("parameter '{name}' cannot be set because it was not declared")]
+    Undeclared { name: String },
+    /// An unset or byte-array value, which no parameter takes.
+    #[error("parameter '{name}': {kind} values are not supported")]
+    UnsupportedKind { name: String, kind: &'static str },
+    /// A [`MISSION_PARAMETERS`] member while a mission is planned or flying.
+    #[error("{}", mission_parameter_refusal(name))]
+    MissionFixed { name: String },
+    /// The value breaks a rule of the scenario.
+    #[error(transparent)]
+    Invalid(#[from] ParamsError),
+}
 
 /// The node's parameters: the live scenario (shared with the node), and the start-up
 /// ones `use_sim_time` and `state_file`.
@@ -89,12 +117,12 @@ impl Store {
 
     /// Applies `changes` to a copy of the scenario, all or nothing: the new scenario, or the
     /// first refusal.
-    pub fn try_set(&self, changes: &[(String, RosValue)]) -> Result<Scenario, String> {
+    pub fn try_set(&self, changes: &[(String, RosValue)]) -> Result<Scenario, SetError> {
         let mut s = self.snapshot();
         let active = self.mission_active.load(Ordering::SeqCst);
         for (name, value) in changes {
             if active && MISSION_PARAMETERS.contains(&name.as_str()) {
-                return Err(mission_parameter_refusal(name));
+                return Err(SetError::MissionFixed { name: name.clone() });
             }
             set_one(&mut s, name, value)?;
         }
@@ -107,35 +135,34 @@ impl Store {
 }
 
 /// One parameter of a `set_parameters` request applied to `s`: what every set goes through
-/// (read-only and undeclared names, unsupported types, the validator), as the reason text
-/// the response carries.
-pub fn set_one(s: &mut Scenario, name: &str, value: &RosValue) -> Result<(), String> {
+/// (read-only and undeclared names, unsupported types, the validator).
+pub fn set_one(s: &mut Scenario, name: &str, value: &RosValue) -> Result<(), SetError> {
     if name == USE_SIM_TIME {
-        return Err(format!(
-            "parameter '{USE_SIM_TIME}' is read only: the clock is chosen at start-up \
-             (-p use_sim_time:=true or a parameter file)"
-        ));
+        return Err(SetError::ReadOnly {
+            name: USE_SIM_TIME,
+            what: "the clock",
+            example: "true",
+        });
     }
     if name == STATE_FILE {
-        return Err(format!(
-            "parameter '{STATE_FILE}' is read only: the mission state file is chosen at \
-             start-up (-p state_file:=PATH or a parameter file)"
-        ));
+        return Err(SetError::ReadOnly {
+            name: STATE_FILE,
+            what: "the mission state file",
+            example: "PATH",
+        });
     }
     if params::get_parameter(s, name).is_none() {
-        return Err(format!(
-            "parameter '{name}' cannot be set because it was not declared"
-        ));
+        return Err(SetError::Undeclared { name: name.into() });
     }
-    let v = from_ros(value).ok_or_else(|| {
-        let kind = if matches!(value, RosValue::NotSet) {
+    let v = from_ros(value).ok_or_else(|| SetError::UnsupportedKind {
+        name: name.into(),
+        kind: if matches!(value, RosValue::NotSet) {
             "unset"
         } else {
             "byte array"
-        };
-        format!("parameter '{name}': {kind} values are not supported")
+        },
     })?;
-    params::set_parameter(s, name, &v).map_err(|e| e.to_string())
+    Ok(params::set_parameter(s, name, &v)?)
 }
 
 /// A scenario value as ros2-client's.
@@ -266,15 +293,15 @@ fn listed(names: Vec<String>, prefixes: &[String]) -> Vec<String> {
         .collect()
 }
 
-fn result(r: Result<(), String>) -> raw::SetParametersResult {
+fn result(r: Result<(), SetError>) -> raw::SetParametersResult {
     match r {
         Ok(()) => raw::SetParametersResult {
             successful: true,
             reason: String::new(),
         },
-        Err(reason) => raw::SetParametersResult {
+        Err(e) => raw::SetParametersResult {
             successful: false,
-            reason,
+            reason: Chain(&e).to_string(),
         },
     }
 }
@@ -483,6 +510,12 @@ mod tests {
         let good = ("c2".to_string(), RosValue::Double(2300.0));
         let bad = ("slot_s".to_string(), RosValue::Double(-1.0));
         let err = st.try_set(&[good.clone(), bad]).unwrap_err();
+        let range = |e: &SetError| match e {
+            SetError::Invalid(ParamsError::OutOfRange { name, .. }) => Some(name.clone()),
+            _ => None,
+        };
+        assert_eq!(range(&err).as_deref(), Some("slot_s"), "{err}");
+        let err = Chain(&err).to_string();
         assert!(err.contains("slot_s"), "{err}");
         assert_eq!(
             st.snapshot(),
@@ -494,27 +527,38 @@ mod tests {
         let unknown = st
             .try_set(&[("nope".into(), RosValue::Double(1.0))])
             .unwrap_err();
+        assert!(matches!(&unknown, SetError::Undeclared { name } if name == "nope"));
+        let unknown = unknown.to_string();
         assert!(
             unknown.contains("'nope'") && unknown.contains("not declared"),
             "{unknown}"
         );
         let sim = st
             .try_set(&[(USE_SIM_TIME.into(), RosValue::Boolean(true))])
-            .unwrap_err();
+            .unwrap_err()
+            .to_string();
         assert!(sim.contains("read only"), "{sim}");
         let state = st
             .try_set(&[(STATE_FILE.into(), RosValue::String("/tmp/x".into()))])
-            .unwrap_err();
+            .unwrap_err()
+            .to_string();
         assert!(state.contains("'state_file' is read only"), "{state}");
         let wrong = st
             .try_set(&[("c2".into(), RosValue::String("x".into()))])
             .unwrap_err();
+        assert!(matches!(
+            &wrong,
+            SetError::Invalid(ParamsError::WrongType { .. })
+        ));
+        let wrong = Chain(&wrong).to_string();
         assert!(wrong.contains("c2"), "{wrong}");
         // While a mission flies, what fixes it is refused; the rest is not.
         st.mission_active.store(true, Ordering::SeqCst);
         let slot = st
             .try_set(&[("slot_s".into(), RosValue::Double(0.5))])
             .unwrap_err();
+        assert!(matches!(&slot, SetError::MissionFixed { name } if name == "slot_s"));
+        let slot = slot.to_string();
         assert!(
             slot.contains("slot_s") && slot.contains("mission"),
             "{slot}"
