@@ -21,9 +21,10 @@
 //! `qos` (the topics' QoS), `publish` (engine outputs to the publishers, through
 //! [`outputs`], which the bag replay shares), [`parameters`] (the `rcl_interfaces`
 //! services), [`mod@reference`] (the parameter table of docs/node.md), `replan_service`,
-//! `sim_clock` (`/clock` with `use_sim_time`), `solver_thread` (the solve's stop flag and
-//! priority), `state_file`, `log` (console and `/rosout`), `markers`, [`discovery`] (the
-//! ROS discovery variables) and [`type_description`].
+//! `setup` (why a part of the node could not be made), `sim_clock` (`/clock` with
+//! `use_sim_time`), `solver_thread` (the solve's stop flag and priority), `state_file`,
+//! `log` (console and `/rosout`), `markers`, [`discovery`] (the ROS discovery variables)
+//! and [`type_description`].
 
 pub mod discovery;
 mod log;
@@ -35,6 +36,7 @@ mod publish;
 mod qos;
 pub mod reference;
 mod replan_service;
+mod setup;
 mod sim_clock;
 mod solver_thread;
 mod state_file;
@@ -69,7 +71,10 @@ use log::Logger;
 use publish::{publish, Outputs};
 use qos::{reliable, INPUT_QOS};
 use replan_service::replan_response;
+use setup::setup;
+pub use setup::SetupError;
 use sim_clock::clock_in_range;
+pub use sim_clock::ClockError;
 use solver_thread::{lower_this_thread_priority, StopFlag};
 pub use state_file::StateFileError;
 
@@ -82,8 +87,8 @@ pub enum NodeError {
     Discovery(#[from] discovery::DiscoveryError),
     #[error(transparent)]
     Params(#[from] params::ParamsError),
-    #[error("ROS 2 setup failed ({what}): {detail}")]
-    Setup { what: String, detail: String },
+    #[error(transparent)]
+    Setup(#[from] SetupError),
     #[error("async runtime: {0}")]
     Runtime(#[from] std::io::Error),
     #[error("state file {}", path.display())]
@@ -92,14 +97,6 @@ pub enum NodeError {
         #[source]
         source: StateFileError,
     },
-}
-
-fn setup<E: std::fmt::Debug>(what: impl Into<String>) -> impl FnOnce(E) -> NodeError {
-    let what = what.into();
-    move |e| NodeError::Setup {
-        what,
-        detail: format!("{e:?}"),
-    }
 }
 
 impl Message for RelayPlan {}
@@ -218,7 +215,7 @@ fn startup_from_args(ros: &Parsed, node_name: &str) -> Result<Startup, NodeError
 /// A resolved, remapped topic name as ros2-client wants it.
 fn topic_name(ros: &Parsed, name: &str) -> Result<Name, NodeError> {
     let remapped = ros.resolve_topic(name)?;
-    Name::parse(&remapped).map_err(setup(format!("topic name {remapped}")))
+    Ok(Name::parse(&remapped).map_err(setup(format!("topic name {remapped}")))?)
 }
 
 async fn run_async(ros: Parsed) -> Result<(), NodeError> {
@@ -285,11 +282,7 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
     let service_qos = reliable(Durability::Volatile, 10);
     // Also the diagnostics' hardware_id, so a fleet's statuses tell their planners apart.
     let full_name = ros.fully_qualified_name();
-    let parameter_services = parameters::Services::create(&mut node, &full_name, &service_qos)
-        .map_err(|(what, detail)| NodeError::Setup {
-            what: format!("parameter service {what}"),
-            detail,
-        })?;
+    let parameter_services = parameters::Services::create(&mut node, &full_name, &service_qos)?;
     let mission_active = Arc::new(std::sync::atomic::AtomicBool::new(true));
     let store = parameters::Store {
         scenario: Arc::clone(&shared),
@@ -298,17 +291,13 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
         mission_active: Arc::clone(&mission_active),
     };
     let parameter_task = tokio::spawn(parameter_services.serve(store, param_tx));
-    let type_description = type_description::Service::create(&mut node, &full_name, &service_qos)
-        .map_err(|detail| NodeError::Setup {
-        what: "service get_type_description".into(),
-        detail,
-    })?;
+    let type_description = type_description::Service::create(&mut node, &full_name, &service_qos)?;
     let type_description_task = tokio::spawn(type_description.serve());
 
     let topic = |node: &mut Node, name: &str, pkg: &str, ty: &str, qos: &QosProfile| {
         let n = topic_name(&ros, name)?;
         node.create_topic(&n, MessageTypeName::new(pkg, ty), qos)
-            .map_err(setup(format!("topic {name}")))
+            .map_err(|e| NodeError::from(setup(format!("topic {name}"))(e)))
     };
     let latched = reliable(Durability::TransientLocal, 1);
     let volatile = reliable(Durability::Volatile, 10);
@@ -461,7 +450,7 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
             Some(Ok((c, _))) = next_if_some(&mut clock_stream) => {
                 match clock_in_range(c.clock.as_secs_f64(), scenario.horizon_s) {
                     Ok(t) => sim_now = Some(t),
-                    Err(e) => log(&node, Level::Warn, &e),
+                    Err(e) => log(&node, Level::Warn, &e.to_string()),
                 }
             }
             _ = &mut shutdown => return Ok(()),
@@ -566,7 +555,7 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
             Some(c) = next_if_some(&mut clock_stream) => match c {
                 Ok((c, _)) => match clock_in_range(c.clock.as_secs_f64(), scenario.horizon_s) {
                     Ok(t) => { sim_now = Some(t); Input::Tick }
-                    Err(e) => { log(&node, Level::Warn, &e); continue }
+                    Err(e) => { log(&node, Level::Warn, &e.to_string()); continue }
                 },
                 Err(e) => { log(&node, Level::Warn, &format!("/clock: {e:?}")); continue }
             },

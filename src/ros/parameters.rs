@@ -27,6 +27,7 @@ use ros2_client::{
 use thiserror::Error;
 use tokio::sync::mpsc::UnboundedSender;
 
+use super::setup::{setup, SetupError};
 use crate::engine::{mission_parameter_refusal, MISSION_PARAMETERS};
 use crate::error_chain::Chain;
 use crate::model::Scenario;
@@ -331,18 +332,11 @@ const EVENTS_QOS: QosProfile = QosProfile {
 impl Services {
     /// Creates `~/get_parameters` ... `~/describe_parameters` and the `/parameter_events`
     /// writer on `node`, whose fully qualified name is `node_name`.
-    pub fn create(
-        node: &mut Node,
-        node_name: &str,
-        qos: &QosProfile,
-    ) -> Result<Self, (String, String)> {
-        let err = |what: &str| {
-            let what = what.to_string();
-            move |e: ros2_client::CreateError| (what, format!("{e:?}"))
-        };
-        let name = |service: &str| {
-            Name::new(node_name, service).map_err(|e| (service.to_string(), format!("{e:?}")))
-        };
+    pub fn create(node: &mut Node, node_name: &str, qos: &QosProfile) -> Result<Self, SetupError> {
+        fn err<E: std::fmt::Debug>(what: &str) -> impl FnOnce(E) -> SetupError {
+            setup(format!("parameter service {what}"))
+        }
+        let name = |service: &str| Name::new(node_name, service).map_err(err(service));
         let ty = |t: &str| ServiceTypeName::new("rcl_interfaces", t);
         let m = ServiceMapping::Enhanced;
         macro_rules! server {
@@ -359,8 +353,7 @@ impl Services {
         let describe = server!("describe_parameters", "DescribeParameters");
         let topic = node
             .create_topic(
-                &Name::new("/", "parameter_events")
-                    .map_err(|e| ("parameter_events".to_string(), format!("{e:?}")))?,
+                &Name::new("/", "parameter_events").map_err(err("parameter_events"))?,
                 MessageTypeName::new("rcl_interfaces", "ParameterEvent"),
                 &EVENTS_QOS,
             )

@@ -7,6 +7,7 @@ use ros2_client::service::Server;
 use ros2_client::{Message, Name, Node, QosProfile, ServiceMapping, ServiceTypeName};
 use serde::{Deserialize, Serialize};
 
+use super::setup::{setup, SetupError};
 use crate::msgs::type_hash;
 
 /// `type_description_interfaces/msg/FieldType`.
@@ -152,8 +153,9 @@ pub struct Service {
 
 impl Service {
     /// Creates `<node_name>/get_type_description` on `node`.
-    pub fn create(node: &mut Node, node_name: &str, qos: &QosProfile) -> Result<Self, String> {
-        let name = Name::new(node_name, "get_type_description").map_err(|e| format!("{e:?}"))?;
+    pub fn create(node: &mut Node, node_name: &str, qos: &QosProfile) -> Result<Self, SetupError> {
+        const WHAT: &str = "service get_type_description";
+        let name = Name::new(node_name, "get_type_description").map_err(setup(WHAT))?;
         let server = node
             .create_server(
                 ServiceMapping::Enhanced,
@@ -162,7 +164,7 @@ impl Service {
                 qos.clone(),
                 qos.clone(),
             )
-            .map_err(|e| format!("{e:?}"))?;
+            .map_err(setup(WHAT))?;
         Ok(Service { server })
     }
 
