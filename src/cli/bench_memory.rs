@@ -30,7 +30,7 @@ fn measure(cmd: &mut Command, stop_after: Option<Duration>) -> Result<Run, CliEr
         .stdout(std::process::Stdio::null())
         .stderr(std::process::Stdio::null())
         .spawn()
-        .map_err(|e| CliError::Other(format!("bench --memory: cannot start a child: {e}")))?;
+        .map_err(|e| measure_error("cannot start a child run", e))?;
     let pid = child.id() as libc::pid_t;
     if let Some(after) = stop_after {
         std::thread::sleep(after);
@@ -43,10 +43,7 @@ fn measure(cmd: &mut Command, stop_after: Option<Duration>) -> Result<Run, CliEr
     // SAFETY: waits for our own child; `status` and `usage` outlive the call.
     let r = unsafe { libc::wait4(pid, &mut status, 0, &mut usage) };
     if r != pid {
-        return Err(CliError::Other(format!(
-            "bench --memory: wait4 failed: {}",
-            std::io::Error::last_os_error()
-        )));
+        return Err(measure_error("wait4", std::io::Error::last_os_error()));
     }
     Ok(Run {
         ok: libc::WIFEXITED(status) && libc::WEXITSTATUS(status) == 0,
@@ -55,9 +52,22 @@ fn measure(cmd: &mut Command, stop_after: Option<Duration>) -> Result<Run, CliEr
     })
 }
 
+fn measure_error(what: &str, source: std::io::Error) -> CliError {
+    CliError::Measure {
+        what: what.into(),
+        source: Some(source),
+    }
+}
+
+fn io(path: &Path) -> impl FnOnce(std::io::Error) -> CliError + '_ {
+    move |source| CliError::Io {
+        path: path.to_path_buf(),
+        source,
+    }
+}
+
 fn exe() -> Result<PathBuf, CliError> {
-    std::env::current_exe()
-        .map_err(|e| CliError::Other(format!("bench --memory: this binary's path: {e}")))
+    std::env::current_exe().map_err(|e| measure_error("this binary's path", e))
 }
 
 fn row(what: &str, run: &Run, ceiling: u64) {
@@ -91,14 +101,13 @@ fn largest_mission(dir: &Path, iterations: u32) -> Result<PathBuf, CliError> {
         eves.join(", ")
     );
     let path = dir.join("largest.yaml");
-    std::fs::write(&path, text).map_err(|e| CliError::Other(format!("{}: {e}", path.display())))?;
+    std::fs::write(&path, text).map_err(io(&path))?;
     Ok(path)
 }
 
 pub(super) fn bench_memory() -> Result<(), CliError> {
     let exe = exe()?;
-    let dir = tempfile::tempdir()
-        .map_err(|e| CliError::Other(format!("bench --memory: a temporary folder: {e}")))?;
+    let dir = tempfile::tempdir().map_err(|e| measure_error("a temporary folder", e))?;
     let d = dir.path();
     outln!("peak resident memory (ru_maxrss) against the declared ceilings:");
     outln!(
@@ -150,14 +159,15 @@ pub(super) fn bench_memory() -> Result<(), CliError> {
         None,
     )?;
     let bytes: u64 = std::fs::read_dir(&big)
-        .map_err(|e| CliError::Other(format!("{}: {e}", big.display())))?
+        .map_err(io(&big))?
         .filter_map(|e| e.ok()?.metadata().ok())
         .map(|m| m.len())
         .sum();
     if !make.ok {
-        return Err(CliError::Other(
-            "bench --memory: make-bag of the 1 GB bag failed".into(),
-        ));
+        return Err(CliError::Measure {
+            what: "make-bag of the 1 GB bag failed".into(),
+            source: None,
+        });
     }
     let replay = measure(
         Command::new(&exe)

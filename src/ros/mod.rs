@@ -25,9 +25,10 @@
 //! [`outputs`], which the bag replay shares), [`parameters`] (the `rcl_interfaces`
 //! services), [`mod@reference`] (the parameter table of docs/node.md), `replan_service`,
 //! `startup` (the start-up parameters, type hashes and signals), `lifecycle` (managed
-//! mode), `sim_clock` (`/clock` with `use_sim_time`), `solver_thread` (the solve's stop flag and
-//! priority), `state_file`, `log` (console and `/rosout`), `markers`, [`discovery`] (the
-//! ROS discovery variables) and [`type_description`].
+//! mode), `setup` (why a part of the node could not be made), `sim_clock` (`/clock` with
+//! `use_sim_time`), `solver_thread` (the solve's stop flag and priority), `state_file`,
+//! `log` (console and `/rosout`), `markers`, [`discovery`] (the ROS discovery variables)
+//! and [`type_description`].
 
 pub mod discovery;
 mod lifecycle;
@@ -40,6 +41,7 @@ mod publish;
 mod qos;
 pub mod reference;
 mod replan_service;
+mod setup;
 mod sim_clock;
 mod solver_thread;
 mod startup;
@@ -75,9 +77,13 @@ use log::Logger;
 use publish::{publish, Outputs};
 use qos::{reliable, INPUT_QOS};
 use replan_service::replan_response;
+use setup::setup;
+pub use setup::SetupError;
 use sim_clock::clock_in_range;
+pub use sim_clock::ClockError;
 use solver_thread::{lower_this_thread_priority, StopFlag};
 use startup::{announce_type_hashes, next_if_some, shutdown_signal, startup_from_args, Startup};
+pub use state_file::StateFileError;
 
 /// Why the node could not run.
 #[derive(Debug, Error)]
@@ -88,23 +94,16 @@ pub enum NodeError {
     Discovery(#[from] discovery::DiscoveryError),
     #[error(transparent)]
     Params(#[from] params::ParamsError),
-    #[error("ROS 2 setup failed ({what}): {detail}")]
-    Setup { what: String, detail: String },
+    #[error(transparent)]
+    Setup(#[from] SetupError),
     #[error("async runtime: {0}")]
     Runtime(#[from] std::io::Error),
-    #[error("state file {}: {reason}", path.display())]
+    #[error("state file {}", path.display())]
     StateFile {
         path: std::path::PathBuf,
-        reason: String,
+        #[source]
+        source: StateFileError,
     },
-}
-
-fn setup<E: std::fmt::Debug>(what: impl Into<String>) -> impl FnOnce(E) -> NodeError {
-    let what = what.into();
-    move |e| NodeError::Setup {
-        what,
-        detail: format!("{e:?}"),
-    }
 }
 
 impl Message for RelayPlan {}
@@ -135,7 +134,7 @@ pub fn run(ros: Parsed) -> Result<(), NodeError> {
 /// A resolved, remapped topic name as ros2-client wants it.
 fn topic_name(ros: &Parsed, name: &str) -> Result<Name, NodeError> {
     let remapped = ros.resolve_topic(name)?;
-    Name::parse(&remapped).map_err(setup(format!("topic name {remapped}")))
+    Ok(Name::parse(&remapped).map_err(setup(format!("topic name {remapped}")))?)
 }
 
 async fn run_async(ros: Parsed) -> Result<(), NodeError> {
@@ -151,7 +150,7 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
     // before anything is announced.
     let state_error = |path: &std::path::Path| {
         let path = path.to_path_buf();
-        move |reason| NodeError::StateFile { path, reason }
+        move |source| NodeError::StateFile { path, source }
     };
     let state_path = match state_file.as_str() {
         "" => None,
@@ -203,11 +202,7 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
     let service_qos = reliable(Durability::Volatile, 10);
     // Also the diagnostics' hardware_id, so a fleet's statuses tell their planners apart.
     let full_name = ros.fully_qualified_name();
-    let parameter_services = parameters::Services::create(&mut node, &full_name, &service_qos)
-        .map_err(|(what, detail)| NodeError::Setup {
-            what: format!("parameter service {what}"),
-            detail,
-        })?;
+    let parameter_services = parameters::Services::create(&mut node, &full_name, &service_qos)?;
     let (change_tx, mut change_rx) = mpsc::unbounded_channel::<lifecycle::ChangeRequest>();
     let mut lifecycle = None;
     let mut lifecycle_task = None;
@@ -219,11 +214,7 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
             &node_name,
             &bond_topic,
             &service_qos,
-        )
-        .map_err(|(what, detail)| NodeError::Setup {
-            what: format!("lifecycle {what}"),
-            detail,
-        })?;
+        )?;
         lifecycle_task = Some(tokio::spawn(
             services.serve(lc.current(), change_tx.clone()),
         ));
@@ -238,17 +229,13 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
         managed: lifecycle.as_ref().map(|l| l.unconfigured_flag()),
     };
     let parameter_task = tokio::spawn(parameter_services.serve(store, param_tx));
-    let type_description = type_description::Service::create(&mut node, &full_name, &service_qos)
-        .map_err(|detail| NodeError::Setup {
-        what: "service get_type_description".into(),
-        detail,
-    })?;
+    let type_description = type_description::Service::create(&mut node, &full_name, &service_qos)?;
     let type_description_task = tokio::spawn(type_description.serve());
 
     let topic = |node: &mut Node, name: &str, pkg: &str, ty: &str, qos: &QosProfile| {
         let n = topic_name(&ros, name)?;
         node.create_topic(&n, MessageTypeName::new(pkg, ty), qos)
-            .map_err(setup(format!("topic {name}")))
+            .map_err(|e| NodeError::from(setup(format!("topic {name}"))(e)))
     };
     let latched = reliable(Durability::TransientLocal, 1);
     let volatile = reliable(Durability::Volatile, 10);
@@ -401,7 +388,7 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
             Some(Ok((c, _))) = next_if_some(&mut clock_stream) => {
                 match clock_in_range(c.clock.as_secs_f64(), scenario.horizon_s) {
                     Ok(t) => sim_now = Some(t),
-                    Err(e) => log(&node, Level::Warn, &e),
+                    Err(e) => log(&node, Level::Warn, &e.to_string()),
                 }
             }
             _ = &mut shutdown => return Ok(()),
@@ -425,7 +412,7 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
     type Solved = (
         u64,
         u64,
-        Result<Box<crate::planner::PlanOutcome>, String>,
+        Result<Box<crate::planner::PlanOutcome>, engine::SolveError>,
         f64,
     );
     let (solve_tx, mut solve_rx) = mpsc::unbounded_channel::<Solved>();
@@ -460,7 +447,7 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
             let (engine, out) = Engine::resume(&scenario, state, &full_name, now_s(sim_now))
                 .map_err(|e| NodeError::StateFile {
                     path: state_path.clone().unwrap_or_default(),
-                    reason: e.to_string(),
+                    source: e.into(),
                 })?;
             // The parameter services serve the resumed mission's values.
             if let Ok(mut live) = shared.lock() {
@@ -582,7 +569,7 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
             Some(c) = next_if_some(&mut clock_stream) => match c {
                 Ok((c, _)) => match clock_in_range(c.clock.as_secs_f64(), scenario.horizon_s) {
                     Ok(t) => { sim_now = Some(t); Input::Tick }
-                    Err(e) => { log(&node, Level::Warn, &e); continue }
+                    Err(e) => { log(&node, Level::Warn, &e.to_string()); continue }
                 },
                 Err(e) => { log(&node, Level::Warn, &format!("/clock: {e:?}")); continue }
             },

@@ -49,6 +49,17 @@ fn xy(v: &Vector2<f64>) -> String {
     format!("({:.1}, {:.1})", v.x, v.y)
 }
 
+/// Why an activation started no mission.
+#[derive(Debug, thiserror::Error)]
+pub(super) enum ActivateError {
+    /// The state file's mission, kept from start-up, is not this node's to resume.
+    #[error("the saved mission cannot be resumed")]
+    Resume(#[source] crate::engine::state::StateError),
+    /// The scenario with the inputs kept while inactive breaks a rule.
+    #[error(transparent)]
+    Scenario(#[from] crate::params::ParamsError),
+}
+
 impl Gate {
     /// Remembers what the door sends (setpoints) and receives (odometry) for the next
     /// activation; an input that comes while no engine runs is kept instead of fed.
@@ -98,7 +109,10 @@ impl Gate {
                     done(Outcome::Success, vec![log(Level::Info, msg)])
                 }
                 Err(e) => {
-                    let msg = format!("configure failed, still unconfigured: {e}");
+                    let msg = format!(
+                        "configure failed, still unconfigured: {}",
+                        crate::error_chain::Chain(&e)
+                    );
                     done(Outcome::Failure, vec![log(Level::Error, msg)])
                 }
             },
@@ -110,7 +124,10 @@ impl Gate {
                     done(Outcome::Success, out)
                 }
                 Err(reason) => {
-                    let msg = format!("activate failed, still inactive: {reason}");
+                    let msg = format!(
+                        "activate failed, still inactive: {}",
+                        crate::error_chain::Chain(&reason)
+                    );
                     done(Outcome::Failure, vec![log(Level::Error, msg)])
                 }
             },
@@ -151,9 +168,9 @@ impl Gate {
         saved: &mut Option<MissionState>,
         node: &str,
         now_s: f64,
-    ) -> Result<(Engine, Vec<Output>), String> {
+    ) -> Result<(Engine, Vec<Output>), ActivateError> {
         if let Some(state) = saved.take() {
-            return Engine::resume(live, state, node, now_s).map_err(|e| e.to_string());
+            return Engine::resume(live, state, node, now_s).map_err(ActivateError::Resume);
         }
         let mut s = live.clone();
         if let Some(p) = self.source {
@@ -179,7 +196,7 @@ impl Gate {
                 ),
             ));
         }
-        crate::params::validate_scenario(&s).map_err(|e| e.to_string())?;
+        crate::params::validate_scenario(&s)?;
         let mut engine = Engine::new(s.clone(), EngineConfig::from_scenario(&s));
         out.extend(engine.start(now_s));
         Ok((engine, out))

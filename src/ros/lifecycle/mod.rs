@@ -22,6 +22,7 @@ use crate::model::Scenario;
 use crate::msgs::diagnostic_msgs::DiagnosticArray;
 use crate::msgs::lifecycle_msgs::{self as lm, TransitionEvent};
 use crate::msgs::Time;
+use crate::ros::setup::{setup, SetupError};
 pub use bond::HEARTBEAT_PERIOD;
 use gate::Gate;
 use machine::{Machine, State, Step};
@@ -68,21 +69,21 @@ impl Lifecycle {
         node_name: &str,
         bond_topic: &Name,
         qos: &QosProfile,
-    ) -> Result<(Self, Services), (String, String)> {
+    ) -> Result<(Self, Services), SetupError> {
         let (services, events) = services::create(node, full_name, qos)?;
         let bond_qos = QosProfile {
             history: ros2_client::qos::History::KeepLast { depth: bond::DEPTH },
             ..qos.clone()
         };
-        let fail = |e: ros2_client::CreateError| ("bond".to_string(), format!("{e:?}"));
+        let fail = || setup::<ros2_client::CreateError>("lifecycle bond");
         let topic = node
             .create_topic(
                 bond_topic,
                 MessageTypeName::new("bond", "Status"),
                 &bond_qos,
             )
-            .map_err(fail)?;
-        let bond_publisher = node.create_publisher(&topic, None).map_err(fail)?;
+            .map_err(fail())?;
+        let bond_publisher = node.create_publisher(&topic, None).map_err(fail())?;
         let lifecycle = Lifecycle {
             machine: Machine::default(),
             current: Arc::new(Mutex::new(State::Unconfigured)),

@@ -14,6 +14,7 @@ use tokio::sync::{mpsc, oneshot};
 
 use super::machine::{valid_from, State, Transition, TRANSITIONS};
 use crate::msgs::lifecycle_msgs as lm;
+use crate::ros::setup::{setup, SetupError};
 
 /// A change request for the node's loop: the requested transition, and where its answer
 /// (`success`) goes.
@@ -66,12 +67,9 @@ pub fn create(
     node: &mut Node,
     node_name: &str,
     qos: &QosProfile,
-) -> Result<(Services, Publisher<lm::TransitionEvent>), (String, String)> {
-    let fail = |what: &str| {
-        let what = what.to_string();
-        move |e: ros2_client::CreateError| (what, format!("{e:?}"))
-    };
-    let name = |n: &str| Name::new(node_name, n).map_err(|e| (n.to_string(), format!("{e:?}")));
+) -> Result<(Services, Publisher<lm::TransitionEvent>), SetupError> {
+    let fail = |what: &str| setup::<ros2_client::CreateError>(format!("lifecycle {what}"));
+    let name = |n: &str| Name::new(node_name, n).map_err(setup(format!("lifecycle name {n}")));
     let ty = |t: &str| ServiceTypeName::new("lifecycle_msgs", t);
     let m = ServiceMapping::Enhanced;
     macro_rules! server {
