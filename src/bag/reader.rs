@@ -1,5 +1,5 @@
 //! Opening a bag: a folder with `metadata.yaml` (or just storage files), or one file; its
-//! storage files streamed into a [`Sink`], which keeps the topics asked for.
+//! storage files streamed into a `Sink`, which keeps the topics asked for.
 
 use std::path::{Path, PathBuf};
 
