@@ -206,3 +206,64 @@ fn a_state_file_error_names_the_file_and_its_cause_once() {
     once(line, "not a relay_planner mission state");
     once(line, "expected");
 }
+
+/// A bag's errors follow the rule too: an unreadable MCAP file, and a message that does not
+/// decode, each with its cause once.
+#[test]
+fn a_bag_error_names_its_file_and_its_cause_once() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = write(&dir, "noise.mcap", "not an MCAP file at all");
+    let e = relay_planner::bag::open(&file).expect_err("noise is no MCAP file");
+    assert!(
+        matches!(e, relay_planner::bag::BagError::Mcap { .. }),
+        "{e:?}"
+    );
+    assert_each_cause_once(&e);
+    let t = text(&e);
+    once(&t, "noise.mcap");
+    assert!(t.contains("not a readable MCAP file: "), "{t}");
+    // A PointStamped cut short, replayed: BagError::Decode with the message's CDR error.
+    let bag = dir.path().join("cut");
+    let o = Command::new(env!("CARGO_BIN_EXE_relay_planner"))
+        .args([
+            "make-bag",
+            "--scenario",
+            "static",
+            "--duration-s",
+            "1",
+            "--storage",
+            "sqlite3",
+        ])
+        .arg(&bag)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let db = std::fs::read_dir(&bag)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .find(|p| p.extension().is_some_and(|x| x == "db3"))
+        .unwrap();
+    let c = rusqlite::Connection::open(&db).unwrap();
+    c.execute(
+        "UPDATE messages SET data = substr(data, 1, 10) WHERE id = (SELECT MIN(m.id) FROM \
+         messages m JOIN topics t ON m.topic_id = t.id WHERE t.name = '/relay/source')",
+        [],
+    )
+    .unwrap();
+    drop(c);
+    let opts = relay_planner::bag::ReplayOptions {
+        input: bag,
+        output: dir.path().join("out"),
+        scenario: Scenario::paper(),
+        remaps: Vec::new(),
+        dump_json: None,
+        verbose: false,
+    };
+    let e = relay_planner::bag::replay(&opts).expect_err("a message cut short");
+    assert!(
+        matches!(e, relay_planner::bag::BagError::Decode { .. }),
+        "{e:?}"
+    );
+    assert_each_cause_once(&e);
+    once(&text(&e), "/relay/source");
+}

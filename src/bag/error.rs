@@ -1,4 +1,5 @@
-//! Typed errors of bag reading, writing and replay; each names the file, topic or value.
+//! Typed errors of bag reading, writing and replay; each names the file, topic or value,
+//! its cause its source (printed after it by [`crate::error_chain::Chain`]).
 
 use std::path::PathBuf;
 
@@ -12,7 +13,7 @@ use crate::params::ParamsError;
 pub enum BagError {
     #[error("{path}: no such file or folder")]
     NotFound { path: PathBuf },
-    #[error("{path}: {source}")]
+    #[error("{path}")]
     Io {
         path: PathBuf,
         #[source]
@@ -40,19 +41,19 @@ pub enum BagError {
         what: String,
         limit: u64,
     },
-    #[error("{path}: not a readable MCAP file: {source}")]
+    #[error("{path}: not a readable MCAP file")]
     Mcap {
         path: PathBuf,
         #[source]
         source: mcap::McapError,
     },
-    #[error("{path}: not a readable rosbag2 SQLite3 file: {source}")]
+    #[error("{path}: not a readable rosbag2 SQLite3 file")]
     Sqlite {
         path: PathBuf,
         #[source]
         source: rusqlite::Error,
     },
-    #[error("{path}: zstd decompression of {what} failed: {source}")]
+    #[error("{path}: zstd decompression of {what} failed")]
     Decompress {
         path: PathBuf,
         what: String,
@@ -72,7 +73,7 @@ pub enum BagError {
         topic: String,
         found: String,
     },
-    #[error("{path}: topic {topic}: message {index} (log time {log_time_ns} ns): {source}")]
+    #[error("{path}: topic {topic}: message {index} (log time {log_time_ns} ns)")]
     Decode {
         path: PathBuf,
         topic: String,
@@ -81,14 +82,14 @@ pub enum BagError {
         #[source]
         source: MsgError,
     },
-    #[error("{path}: topic {topic}: cannot encode: {source}")]
+    #[error("{path}: topic {topic}: cannot encode")]
     Encode {
         path: PathBuf,
         topic: String,
         #[source]
         source: MsgError,
     },
-    #[error("{path}: writing MCAP: {source}")]
+    #[error("{path}: writing MCAP")]
     McapWrite {
         path: PathBuf,
         #[source]
@@ -104,6 +105,13 @@ pub enum BagError {
     Remap(String),
     #[error(transparent)]
     Params(#[from] ParamsError),
+    /// JSON or YAML that could not be written (`what`: of what).
+    #[error("cannot serialize {what}")]
+    Serialize {
+        what: String,
+        #[source]
+        source: Box<dyn std::error::Error + Send + Sync>,
+    },
     #[error("{0}")]
     Other(String),
 }

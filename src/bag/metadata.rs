@@ -107,5 +107,8 @@ pub fn to_yaml(info: &BagInfo) -> Result<String, BagError> {
     serde_yaml_ng::to_string(&MetadataFile {
         rosbag2_bagfile_information: info.clone(),
     })
-    .map_err(|e| BagError::Other(format!("serialising metadata.yaml: {e}")))
+    .map_err(|e| BagError::Serialize {
+        what: "metadata.yaml".into(),
+        source: e.into(),
+    })
 }

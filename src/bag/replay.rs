@@ -435,10 +435,10 @@ impl Driver {
         self.writer.write(topic, t, msg)?;
         self.summary.written += 1;
         Ok(match self.dump {
-            Some(_) => Some(
-                serde_json::to_value(msg)
-                    .map_err(|e| BagError::Other(format!("{topic}: JSON: {e}")))?,
-            ),
+            Some(_) => Some(serde_json::to_value(msg).map_err(|e| BagError::Serialize {
+                what: format!("{topic} as JSON"),
+                source: e.into(),
+            })?),
             None => None,
         })
     }
@@ -558,7 +558,10 @@ fn write_json_partial(
     path: &Path,
     dump: &[serde_json::Value],
 ) -> Result<(PathBuf, PathBuf), BagError> {
-    let text = serde_json::to_vec_pretty(dump).map_err(|e| BagError::Other(e.to_string()))?;
+    let text = serde_json::to_vec_pretty(dump).map_err(|e| BagError::Serialize {
+        what: "the JSON dump".into(),
+        source: e.into(),
+    })?;
     let partial = super::writer::partial_path(path);
     std::fs::write(&partial, text).map_err(io(&partial))?;
     Ok((partial, path.to_path_buf()))
