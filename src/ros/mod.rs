@@ -27,8 +27,9 @@
 //! `startup` (the start-up parameters, type hashes and signals), `lifecycle` (managed
 //! mode), `setup` (why a part of the node could not be made), `sim_clock` (`/clock` with
 //! `use_sim_time`), `solver_thread` (the solve's stop flag and priority), `state_file`,
-//! `log` (console and `/rosout`), `markers`, [`discovery`] (the ROS discovery variables)
-//! and [`type_description`].
+//! `log` (console and `/rosout`), `markers`, [`discovery`] (the ROS discovery variables),
+//! [`type_description`] and `undecodable` (input samples that do not decode, at WARN at most
+//! once a second per topic).
 
 pub mod discovery;
 mod lifecycle;
@@ -47,6 +48,7 @@ mod solver_thread;
 mod startup;
 mod state_file;
 pub mod type_description;
+mod undecodable;
 
 use std::net::Ipv4Addr;
 use std::sync::{Arc, Mutex};
@@ -471,6 +473,7 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
         }
     };
     let mut saver = state_path.map(|p| state_file::Saver::new(p, full_name.clone()));
+    let mut undecodable = undecodable::Undecodable::default();
     let mut src_stream = Box::pin(sub_src.async_stream());
     let mut dst_stream = Box::pin(sub_dst.async_stream());
     let mut eve_stream = Box::pin(sub_eve.async_stream());
@@ -571,7 +574,7 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
                     Ok(t) => { sim_now = Some(t); Input::Tick }
                     Err(e) => { log(&node, Level::Warn, &e.to_string()); continue }
                 },
-                Err(e) => { log(&node, Level::Warn, &format!("/clock: {e:?}")); continue }
+                Err(e) => { if let Some(l) = undecodable.line(names::CLOCK, &e, Instant::now()) { log(&node, Level::Warn, &l) } continue }
             },
             Some((gen, id, result, secs)) = solve_rx.recv() => {
                 if gen != generation {
@@ -582,22 +585,22 @@ async fn run_async(ros: Parsed) -> Result<(), NodeError> {
             Some((name, s)) = param_rx.recv() => Input::ParameterSet { name, scenario: Box::new(s) },
             Some(m) = src_stream.next() => match m {
                 Ok((p, _)) => Input::Source(Vector2::new(p.point.x, p.point.y)),
-                Err(e) => { log(&node, Level::Warn, &format!("{}: {e:?}", names::SOURCE)); continue }
+                Err(e) => { if let Some(l) = undecodable.line(names::SOURCE, &e, Instant::now()) { log(&node, Level::Warn, &l) } continue }
             },
             Some(m) = dst_stream.next() => match m {
                 Ok((p, _)) => Input::Destination(Vector2::new(p.point.x, p.point.y)),
-                Err(e) => { log(&node, Level::Warn, &format!("{}: {e:?}", names::DESTINATION)); continue }
+                Err(e) => { if let Some(l) = undecodable.line(names::DESTINATION, &e, Instant::now()) { log(&node, Level::Warn, &l) } continue }
             },
             Some(m) = eve_stream.next() => match m {
                 Ok((p, _)) => p.to_input(),
-                Err(e) => { log(&node, Level::Warn, &format!("{}: {e:?}", names::EAVESDROPPERS)); continue }
+                Err(e) => { if let Some(l) = undecodable.line(names::EAVESDROPPERS, &e, Instant::now()) { log(&node, Level::Warn, &l) } continue }
             },
             Some(m) = odo_stream.next() => match m {
                 Ok((o, _)) => Input::Odometry {
                     position: Vector2::new(o.pose.pose.position.x, o.pose.pose.position.y),
                     velocity: Vector2::new(o.twist.twist.linear.x, o.twist.twist.linear.y),
                 },
-                Err(e) => { log(&node, Level::Warn, &format!("{}: {e:?}", names::ODOMETRY)); continue }
+                Err(e) => { if let Some(l) = undecodable.line(names::ODOMETRY, &e, Instant::now()) { log(&node, Level::Warn, &l) } continue }
             },
             Some(r) = req_stream.next() => match r {
                 Ok((id, _)) => {

@@ -82,8 +82,11 @@ def test_bombs_on_every_input_topic_are_refused_within_the_ceiling(ros):
         before = max(s.slot for s in setpoints)
         assert spin_until(ros, lambda: max(s.slot for s in setpoints) >= before + 2, 10), node.text()
         text = node.text()
-        for topic in ("relay/source", "relay/destination", "relay/eavesdroppers", "relay/uav/odometry"):
-            assert topic in text, text
+        for topic in ("relay/source", "relay/destination", "relay/uav/odometry"):
+            # Three sent within a second: one line, not three (docs/bad-inputs.md).
+            lines = [l for l in text.splitlines() if f"{topic}: a sample that does not decode" in l]
+            assert 1 <= len(lines) <= 2, text
+        assert "relay/eavesdroppers: a sample that does not decode" in text, text
         assert "16000" in text, text
         assert "panicked" not in text and "memory allocation" not in text, text
         peak = node.peak_rss_bytes()
