@@ -10,6 +10,15 @@ use super::error::{io, BagError};
 
 pub use super::limits::MAX_DECOMPRESSED_BYTES;
 
+/// What `r` gives, read to its end but at most one byte past `limit`, never reserving more
+/// than comes out: a stream that claims or expands to gigabytes costs `limit` + 1 bytes, and
+/// the caller tells from the length whether it went past.
+pub(super) fn read_at_most(r: impl Read, limit: u64) -> io::Result<Vec<u8>> {
+    let mut out = Vec::new();
+    r.take(limit.saturating_add(1)).read_to_end(&mut out)?;
+    Ok(out)
+}
+
 /// The decompressed stream of the zstd file `file`, at most one byte past the limit:
 /// [`check_expanded`] tells afterwards whether it went past.
 pub(super) fn open_zstd(file: &Path) -> Result<Counted<impl Read>, BagError> {

@@ -223,18 +223,18 @@ fn read_file(
                 });
             }
             tmp.as_file().write_all(&head).map_err(io(tmp.path()))?;
-            let copied = std::io::copy(&mut stream, &mut tmp.as_file()).map_err(|e| {
-                if stream.bytes > 0 && e.kind() != std::io::ErrorKind::InvalidData {
-                    BagError::Io {
-                        path: tmp.path().to_path_buf(),
-                        source: e,
-                    }
-                } else {
-                    failed(file)(e)
-                }
-            });
+            // Copied by hand: a fault reading is the decompression's, one writing the disk's.
+            let mut buf = vec![0u8; 1 << 20];
+            loop {
+                let n = match stream.read(&mut buf) {
+                    Ok(0) => break,
+                    Ok(n) => n,
+                    Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
+                    Err(e) => return Err(failed(file)(e)),
+                };
+                tmp.as_file().write_all(&buf[..n]).map_err(io(tmp.path()))?;
+            }
             check_expanded(file, stream.bytes)?;
-            copied?;
             reader_sqlite::read(tmp.path(), sink).map_err(|e| match e {
                 BagError::Sqlite { source, .. } => BagError::Sqlite {
                     path: file.to_path_buf(),

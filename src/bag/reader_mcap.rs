@@ -8,6 +8,7 @@ use std::path::Path;
 use mcap::records::Record;
 use mcap::sans_io::linear_reader::{LinearReadEvent, LinearReader, LinearReaderOptions};
 
+use super::decompress::read_at_most;
 use super::error::{io, BagError};
 use super::limits::MAX_RECORD_BYTES;
 use super::sink::Sink;
@@ -52,7 +53,9 @@ pub(super) fn read(path: &Path, input: &mut dyn Read, sink: &mut Sink) -> Result
 #[derive(Default)]
 struct State {
     schemas: HashMap<u16, String>,
-    topics: HashMap<u16, String>,
+    /// Each channel's topic, and whether the sink keeps it (asked once per channel, not per
+    /// message).
+    topics: HashMap<u16, (String, bool)>,
     /// Every channel record, with its id, in file order.
     channels_seen: Vec<(u16, TopicInfo)>,
     /// Message records read, kept or not.
@@ -143,12 +146,13 @@ fn take(
                     serialization_format: c.message_encoding.clone(),
                 },
             ));
-            state.topics.insert(c.id, c.topic);
+            let keep = sink.keeps(&c.topic);
+            state.topics.insert(c.id, (c.topic, keep));
         }
         Record::Statistics(s) => state.statistics_count = Some(s.message_count),
         Record::Message { header, data } => {
             state.messages += 1;
-            let topic = state
+            let (topic, keep) = state
                 .topics
                 .get(&header.channel_id)
                 .ok_or_else(|| BagError::Corrupt {
@@ -158,7 +162,7 @@ fn take(
                         header.channel_id
                     ),
                 })?;
-            if sink.keeps(topic) {
+            if *keep {
                 sink.push(path, topic, header.log_time, &data)?;
             } else {
                 sink.skip(topic, 1);
@@ -189,12 +193,8 @@ fn decompress_chunk(
             limit: format!("{MAX_CHUNK_BYTES} bytes"),
         });
     }
-    // Streamed, never reserving more than what comes out, and one byte past the claim at most.
-    let bounded = |r: &mut dyn Read| -> std::io::Result<Vec<u8>> {
-        let mut out = Vec::new();
-        r.take(size + 1).read_to_end(&mut out)?;
-        Ok(out)
-    };
+    // One byte past the claim at most.
+    let bounded = |r: &mut dyn Read| read_at_most(r, size);
     let failed = |e: std::io::Error| {
         corrupt(format!(
             "{} data does not decompress: {e}",

@@ -6,6 +6,7 @@
 use std::collections::{BTreeMap, HashMap};
 use std::path::Path;
 
+use super::decompress::read_at_most;
 use super::error::BagError;
 use super::limits::{KEPT_OVERHEAD_BYTES, MAX_KEPT_BYTES, MAX_MESSAGE_BYTES};
 use super::{RawMessage, TopicInfo};
@@ -140,15 +141,9 @@ impl<'a> Sink<'a> {
     }
 }
 
-/// A zstd frame decompressed, streamed, at most one byte past `limit` (so that a frame
-/// claiming or expanding to gigabytes costs `limit`, not what it claims).
+/// A zstd frame decompressed, at most one byte past `limit`.
 fn inflate(frame: &[u8], limit: u64) -> std::io::Result<Vec<u8>> {
-    use std::io::Read;
-    let mut out = Vec::new();
-    zstd::stream::read::Decoder::new(frame)?
-        .take(limit + 1)
-        .read_to_end(&mut out)?;
-    Ok(out)
+    read_at_most(zstd::stream::read::Decoder::new(frame)?, limit)
 }
 
 #[cfg(test)]
