@@ -6,6 +6,47 @@ use std::time::{Duration, Instant};
 use rustdds::policy::{Durability, History};
 use rustdds::{DomainParticipantBuilder, QosPolicyBuilder, Timestamp, TopicKind};
 
+/// Two participants of `domain` in this process, a String writer on one and a reader on
+/// the other of `topic`, with `qos` (the participants are kept alive with them).
+struct Pair {
+    writer: rustdds::no_key::DataWriter<String>,
+    reader: rustdds::no_key::DataReader<String>,
+    _participants: [rustdds::DomainParticipant; 2],
+}
+
+fn pair(domain: u16, topic: &str, qos: &rustdds::QosPolicies) -> Pair {
+    let make = || {
+        DomainParticipantBuilder::new(domain)
+            .build()
+            .expect("participant")
+    };
+    let (writing, reading) = (make(), make());
+    let topic_of = |p: &rustdds::DomainParticipant| {
+        p.create_topic(
+            topic.into(),
+            "std_msgs::msg::dds_::String_".into(),
+            qos,
+            TopicKind::NoKey,
+        )
+        .expect("topic")
+    };
+    let writer = writing
+        .create_publisher(qos)
+        .expect("publisher")
+        .create_datawriter_no_key_cdr::<String>(&topic_of(&writing), None)
+        .expect("writer");
+    let reader = reading
+        .create_subscriber(qos)
+        .expect("subscriber")
+        .create_datareader_no_key_cdr::<String>(&topic_of(&reading), None)
+        .expect("reader");
+    Pair {
+        writer,
+        reader,
+        _participants: [writing, reading],
+    }
+}
+
 /// `fixes/0004-source-timestamp.patch`: a sample written without a timestamp (as RustDDS's
 /// own discovery writers write every DATA(p), DATA(w) and DATA(r)) is stamped at write time
 /// and reaches the reader with that source timestamp, as DDS `write()` requires. Unstamped,
@@ -20,31 +61,11 @@ fn a_sample_written_without_a_timestamp_carries_its_write_time() {
         .durability(Durability::TransientLocal)
         .history(History::KeepLast { depth: 1 })
         .build();
-    let make = || {
-        DomainParticipantBuilder::new(domain)
-            .build()
-            .expect("participant")
-    };
-    let (writing, reading) = (make(), make());
-    let topic_of = |p: &rustdds::DomainParticipant| {
-        p.create_topic(
-            "relay_planner_stamp".into(),
-            "std_msgs::msg::dds_::String_".into(),
-            &qos,
-            TopicKind::NoKey,
-        )
-        .expect("topic")
-    };
-    let writer = writing
-        .create_publisher(&qos)
-        .expect("publisher")
-        .create_datawriter_no_key_cdr::<String>(&topic_of(&writing), None)
-        .expect("writer");
-    let mut reader = reading
-        .create_subscriber(&qos)
-        .expect("subscriber")
-        .create_datareader_no_key_cdr::<String>(&topic_of(&reading), None)
-        .expect("reader");
+    let Pair {
+        writer,
+        mut reader,
+        _participants,
+    } = pair(domain, "relay_planner_stamp", &qos);
 
     let before = Timestamp::now();
     writer.write("stamped?".to_string(), None).expect("write");
@@ -79,31 +100,11 @@ fn fragmented_samples_over_the_limit_are_dropped_and_smaller_ones_arrive() {
         .best_effort()
         .history(History::KeepAll)
         .build();
-    let make = || {
-        DomainParticipantBuilder::new(domain)
-            .build()
-            .expect("participant")
-    };
-    let (writing, reading) = (make(), make());
-    let topic_of = |p: &rustdds::DomainParticipant| {
-        p.create_topic(
-            "relay_planner_big".into(),
-            "std_msgs::msg::dds_::String_".into(),
-            &qos,
-            TopicKind::NoKey,
-        )
-        .expect("topic")
-    };
-    let writer = writing
-        .create_publisher(&qos)
-        .expect("publisher")
-        .create_datawriter_no_key_cdr::<String>(&topic_of(&writing), None)
-        .expect("writer");
-    let mut reader = reading
-        .create_subscriber(&qos)
-        .expect("subscriber")
-        .create_datareader_no_key_cdr::<String>(&topic_of(&reading), None)
-        .expect("reader");
+    let Pair {
+        writer,
+        mut reader,
+        _participants,
+    } = pair(domain, "relay_planner_big", &qos);
     let small = "s".repeat(512 << 10);
     let big = "b".repeat(2 << 20);
     let deadline = Instant::now() + Duration::from_secs(30);

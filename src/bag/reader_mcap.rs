@@ -152,16 +152,17 @@ fn take(
         Record::Statistics(s) => state.statistics_count = Some(s.message_count),
         Record::Message { header, data } => {
             state.messages += 1;
-            let (topic, keep) = state
-                .topics
-                .get(&header.channel_id)
-                .ok_or_else(|| BagError::Corrupt {
-                    path: path.to_path_buf(),
-                    what: format!(
-                        "a message on channel {} before that channel's record",
-                        header.channel_id
-                    ),
-                })?;
+            let (topic, keep) =
+                state
+                    .topics
+                    .get(&header.channel_id)
+                    .ok_or_else(|| BagError::Corrupt {
+                        path: path.to_path_buf(),
+                        what: format!(
+                            "a message on channel {} before that channel's record",
+                            header.channel_id
+                        ),
+                    })?;
             if *keep {
                 sink.push(path, topic, header.log_time, &data)?;
             } else {

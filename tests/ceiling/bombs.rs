@@ -176,6 +176,51 @@ pub fn clock_oversized(extra: usize) -> Vec<u8> {
     v
 }
 
+/// The SQLite3 bag folder `bag` in rosbag2's message compression: every message's data
+/// zstd-compressed in place and `metadata.yaml` saying so. The database is returned open,
+/// for a bomb to be planted in it.
+pub fn to_message_mode(bag: &std::path::Path) -> rusqlite::Connection {
+    let db = std::fs::read_dir(bag)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .find(|p| p.extension().is_some_and(|e| e == "db3"))
+        .expect("a .db3 file");
+    let c = rusqlite::Connection::open(&db).unwrap();
+    let rows: Vec<(i64, Vec<u8>)> = c
+        .prepare("SELECT id, data FROM messages ORDER BY id")
+        .unwrap()
+        .query_map([], |r| Ok((r.get(0)?, r.get(1)?)))
+        .unwrap()
+        .map(Result::unwrap)
+        .collect();
+    for (id, data) in rows {
+        let z = zstd::encode_all(&data[..], 3).unwrap();
+        c.execute(
+            "UPDATE messages SET data = ?1 WHERE id = ?2",
+            rusqlite::params![z, id],
+        )
+        .unwrap();
+    }
+    let meta = bag.join("metadata.yaml");
+    let text = std::fs::read_to_string(&meta).unwrap();
+    let text = set_yaml_key(&text, "compression_format", "zstd");
+    let text = set_yaml_key(&text, "compression_mode", "message");
+    assert!(text.contains("compression_mode: message"), "{text}");
+    std::fs::write(&meta, text).unwrap();
+    c
+}
+
+/// `text` with the YAML key `key`'s value replaced by `value` (one line each).
+fn set_yaml_key(text: &str, key: &str, value: &str) -> String {
+    text.lines()
+        .map(|l| match l.split_once(&format!("{key}:")) {
+            Some((indent, _)) => format!("{indent}{key}: {value}"),
+            None => l.to_string(),
+        })
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
 #[test]
 fn the_zstd_bomb_is_small_and_inflates_to_what_it_says() {
     use std::io::Read;

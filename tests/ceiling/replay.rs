@@ -65,27 +65,7 @@ fn scripted(dir: &Path, storage: &str) -> PathBuf {
 /// more message, `stored` as is, on `topic` of `type_name`.
 fn sqlite_message_mode(dir: &Path, topic: &str, type_name: &str, stored: &[u8]) -> PathBuf {
     let bag = scripted(dir, "sqlite3");
-    let db = std::fs::read_dir(&bag)
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .find(|p| p.extension().is_some_and(|e| e == "db3"))
-        .unwrap();
-    let c = rusqlite::Connection::open(&db).unwrap();
-    let rows: Vec<(i64, Vec<u8>)> = c
-        .prepare("SELECT id, data FROM messages")
-        .unwrap()
-        .query_map([], |r| Ok((r.get(0)?, r.get(1)?)))
-        .unwrap()
-        .map(Result::unwrap)
-        .collect();
-    for (id, data) in rows {
-        let z = zstd::encode_all(&data[..], 3).unwrap();
-        c.execute(
-            "UPDATE messages SET data = ?1 WHERE id = ?2",
-            rusqlite::params![z, id],
-        )
-        .unwrap();
-    }
+    let c = to_message_mode(&bag);
     let topic_id: i64 = match c.query_row("SELECT id FROM topics WHERE name = ?1", [topic], |r| {
         r.get(0)
     }) {
@@ -106,15 +86,6 @@ fn sqlite_message_mode(dir: &Path, topic: &str, type_name: &str, stored: &[u8]) 
     )
     .unwrap();
     drop(c);
-    let meta = bag.join("metadata.yaml");
-    let text = std::fs::read_to_string(&meta).unwrap();
-    let text = text
-        .replace("compression_format: \"\"", "compression_format: zstd")
-        .replace("compression_format: ''", "compression_format: zstd")
-        .replace("compression_mode: \"\"", "compression_mode: message")
-        .replace("compression_mode: ''", "compression_mode: message");
-    assert!(text.contains("compression_mode: message"), "{text}");
-    std::fs::write(&meta, text).unwrap();
     bag
 }
 

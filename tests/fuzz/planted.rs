@@ -28,43 +28,19 @@ fn sqlite_message_mode_with(seed: &Path, dir: &Path, pick: usize, stored: &[u8])
         let p = entry.unwrap().path();
         fs::copy(&p, dir.join(p.file_name().unwrap())).unwrap();
     }
-    let db = data_file(dir);
-    let c = rusqlite::Connection::open(&db).unwrap();
-    let rows: Vec<(i64, Vec<u8>)> = c
-        .prepare("SELECT id, data FROM messages ORDER BY id")
+    let c = bombs::to_message_mode(dir);
+    let ids: Vec<i64> = c
+        .prepare("SELECT id FROM messages ORDER BY id")
         .unwrap()
-        .query_map([], |r| Ok((r.get(0)?, r.get(1)?)))
+        .query_map([], |r| r.get(0))
         .unwrap()
         .map(Result::unwrap)
         .collect();
-    let bomb_id = rows[pick % rows.len()].0;
-    for (id, data) in &rows {
-        let z = if *id == bomb_id {
-            stored.to_vec()
-        } else {
-            zstd::encode_all(&data[..], 3).unwrap()
-        };
-        c.execute(
-            "UPDATE messages SET data = ?1 WHERE id = ?2",
-            rusqlite::params![z, id],
-        )
-        .unwrap();
-    }
-    let meta = dir.join("metadata.yaml");
-    let text = fs::read_to_string(&meta).unwrap();
-    let text = regex_free_set(&text, "compression_format", "zstd");
-    fs::write(&meta, regex_free_set(&text, "compression_mode", "message")).unwrap();
-}
-
-/// `text` with the YAML key `key`'s value replaced by `value` (one line each).
-fn regex_free_set(text: &str, key: &str, value: &str) -> String {
-    text.lines()
-        .map(|l| match l.split_once(&format!("{key}:")) {
-            Some((indent, _)) => format!("{indent}{key}: {value}"),
-            None => l.to_string(),
-        })
-        .collect::<Vec<_>>()
-        .join("\n")
+    c.execute(
+        "UPDATE messages SET data = ?1 WHERE id = ?2",
+        rusqlite::params![stored, ids[pick % ids.len()]],
+    )
+    .unwrap();
 }
 
 proptest! {
