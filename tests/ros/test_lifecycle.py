@@ -136,7 +136,11 @@ def test_setpoints_only_while_active_and_the_bond(ros):
         t_deactivate = time.time()
         assert change(ros, fqn, "deactivate")
         spin_until(ros, lambda: False, 3.0)
-        late = [m.slot for t, m in setpoints if t > t_deactivate + 1.2]
+        # From the event that says the node is inactive again, as for activate: the call
+        # can reach the node late.
+        inactive_at = [t for t, e in events if e.start_state.label == "deactivating"]
+        assert inactive_at, [(e.start_state.label, e.goal_state.label) for _, e in events]
+        late = [m.slot for t, m in setpoints if t > min(inactive_at) + 1.2]
         assert late == [], f"setpoints after the next slot boundary: {late}"
         after = [m for t, m in bonds if t > t_deactivate - 0.05]
         inactive = [m for m in after if not m.active]
